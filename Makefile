@@ -1,0 +1,39 @@
+# The two commands of the README: `make run` and `make test`. Everything else is for developers.
+JOBS  ?= $(shell nproc)
+BUILD ?= build/release
+WERROR ?= $(if $(CI),ON,OFF)
+EXPERIMENT ?= experiments/peg_ring.json
+RUN_OUT ?= out/peg_ring
+
+.PHONY: deps configure build run test bench sanitize format clean
+
+deps:
+	@scripts/install-deps
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSKILL_WERROR=$(WERROR) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@scripts/run-default $(BUILD)/harness/harness $(EXPERIMENT) $(RUN_OUT)
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
+	@for b in $(BUILD)/tests/bench/bench_*; do echo "== $$b"; $$b; done
+
+sanitize: deps
+	@cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF \
+	  -DSKILL_WERROR=$(WERROR) >/dev/null
+	@cmake --build build/asan -j $(JOBS)
+	@cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	@rm -rf build

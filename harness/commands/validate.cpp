@@ -1,0 +1,52 @@
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "common/json_file.hpp"
+#include "harness/commands.hpp"
+
+namespace harness {
+namespace {
+
+// Every JSON input format names itself with a top-level "kind"; each kind has a parser in its library
+// that throws common::InputError on the first problem. A validator parses and discards the result.
+using Validator = std::function<void(const std::string& path, const common::Json& document)>;
+
+const std::map<std::string, Validator>& validators() {
+  static const std::map<std::string, Validator> table = {
+  };
+  return table;
+}
+
+void validateTree(const std::string& path) { throw NotImplemented("validate (tree files: " + path + ")"); }
+
+void validateFile(const std::string& path) {
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0) return validateTree(path);
+  const common::Json doc = common::readJsonFile(path);
+  if (!doc.is_object()) throw common::InputError({path, 0, 0, ""}, "expected a JSON object at the top level");
+  const auto kind = doc.find("kind");
+  if (kind == doc.end() || !kind->is_string())
+    throw common::InputError({path, 0, 0, "kind"}, "missing string naming the file's kind");
+  const auto& table = validators();
+  const auto it = table.find(kind->get<std::string>());
+  if (it == table.end())
+    throw common::InputError({path, 0, 0, "kind"}, "unknown kind '" + kind->get<std::string>() + "'");
+  it->second(path, doc);
+}
+
+}  // namespace
+
+void addValidateCommand(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("validate", "Check world, experiment, tree and skill files");
+  cmd->add_option("FILE", *files, "Files to check")->required();
+  cmd->callback([files] {
+    for (const auto& path : *files) {
+      validateFile(path);
+      std::cout << path << ": ok\n";
+    }
+  });
+}
+
+}  // namespace harness

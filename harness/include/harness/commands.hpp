@@ -1,0 +1,35 @@
+#pragma once
+// One file per subcommand under harness/commands/. Each add*Command registers its options and callback.
+// Callbacks signal bad input by throwing common::InputError; main() turns that into one line and exit 2.
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace harness {
+
+const char* gitDescription();
+
+/// Thrown by subcommands that are registered but not built yet: the CLI says so and exits 2.
+struct NotImplemented : std::runtime_error {
+  explicit NotImplemented(const std::string& command)
+      : std::runtime_error(command + ": not implemented yet") {}
+};
+
+void addRunCommand(CLI::App& app);
+void addFitCommand(CLI::App& app);
+void addRolloutCommand(CLI::App& app);
+void addProbeCommand(CLI::App& app);
+void addTableCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
+void addPlotCommand(CLI::App& app);
+void addTreeCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
+void addValidateCommand(CLI::App& app);
+
+/// Builds the whole CLI. Exposed so tests can parse argument vectors in-process.
+void buildCli(CLI::App& app);
+
+/// Runs the CLI on argv and returns the exit code (0 ok, 2 bad input, 1 internal failure).
+int runCli(int argc, const char* const* argv);
+
+}  // namespace harness

@@ -1,0 +1,3 @@
+#include "harness/commands.hpp"
+
+int main(int argc, char** argv) { return harness::runCli(argc, argv); }

@@ -1,0 +1,3 @@
+# skill::common — the error type for user input, the JSON file reader every file format uses, atomic writes.
+# The one library below dmp, bt, bls and sim; it knows nothing of them.
+skill_add_library(NAME common DEPS nlohmann_json::nlohmann_json Eigen3::Eigen)

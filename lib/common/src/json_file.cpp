@@ -1,0 +1,308 @@
+#include "common/json_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace common {
+namespace {
+
+std::string quoteList(std::initializer_list<const char*> choices) {
+  std::string out;
+  for (const char* c : choices) {
+    if (!out.empty()) out += ", ";
+    out += '\'';
+    out += c;
+    out += '\'';
+  }
+  return out;
+}
+
+std::string describe(const Json& value) {
+  std::string text = value.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return std::string(jsonTypeName(value)) + " " + text;
+}
+
+// nlohmann reports the byte offset of a syntax error; users want line and column.
+InputLocation locateByte(const std::string& source, const std::string& text, std::size_t byte) {
+  InputLocation where{source, 1, 1, ""};
+  const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++where.line;
+      where.column = 1;
+    } else {
+      ++where.column;
+    }
+  }
+  return where;
+}
+
+}  // namespace
+
+const char* jsonTypeName(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "boolean";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned: return "integer";
+    case Json::value_t::number_float: return "number";
+    case Json::value_t::string: return "string";
+    case Json::value_t::array: return "array";
+    case Json::value_t::object: return "object";
+    default: return "binary";
+  }
+}
+
+std::string readTextFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw InputError({path, 0, 0, ""}, "file not found");
+  if (fs::is_directory(status)) throw InputError({path, 0, 0, ""}, "is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0, ""}, "cannot open file for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  if (text.find('\0') != std::string::npos)
+    throw InputError({path, 0, 0, ""}, "contains NUL bytes: a binary file, expected text");
+  return text;
+}
+
+Json parseJsonText(const std::string& text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError({source, 0, 0, ""}, "is empty, expected a JSON document");
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ...";
+    // keep only the part after the location, which says what was expected.
+    std::string what = e.what();
+    const auto colon = what.find(": ", what.find("parse error"));
+    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    throw InputError(locateByte(source, text, e.byte), "invalid JSON: " + detail);
+  }
+}
+
+Json readJsonFile(const std::string& path) { return parseJsonText(readTextFile(path), path); }
+
+JsonReader::JsonReader(const Json& object, std::string file, std::string key_path)
+    : object_(&object), file_(std::move(file)), path_(std::move(key_path)) {
+  if (!object_->is_object())
+    throw InputError({file_, 0, 0, path_}, std::string("expected an object, found ") + describe(*object_));
+}
+
+std::string JsonReader::childPath(const std::string& key) const {
+  if (key.empty()) return path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+InputError JsonReader::error(const std::string& key, const std::string& message) const {
+  return InputError({file_, 0, 0, childPath(key)}, message);
+}
+
+bool JsonReader::has(const std::string& key) const {
+  seen_.insert(key);
+  return object_->contains(key);
+}
+
+const Json& JsonReader::at(const std::string& key, Json::value_t expected, const char* expected_name) const {
+  seen_.insert(key);
+  const auto it = object_->find(key);
+  if (it == object_->end()) throw error(key, std::string("missing, expected ") + expected_name);
+  const bool is_number = expected == Json::value_t::number_float && it->is_number();
+  const bool is_integer = expected == Json::value_t::number_integer && it->is_number_integer();
+  if (!is_number && !is_integer && it->type() != expected)
+    throw error(key, std::string("expected ") + expected_name + ", found " + describe(*it));
+  return *it;
+}
+
+double JsonReader::number(const std::string& key) const {
+  const double v = at(key, Json::value_t::number_float, "a number").get<double>();
+  if (!std::isfinite(v)) throw error(key, "expected a finite number");
+  return v;
+}
+double JsonReader::number(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+double JsonReader::positive(const std::string& key) const {
+  const double v = number(key);
+  if (!(v > 0)) throw error(key, "expected a number > 0, found " + std::to_string(v));
+  return v;
+}
+double JsonReader::positive(const std::string& key, double fallback) const {
+  return has(key) ? positive(key) : fallback;
+}
+double JsonReader::nonNegative(const std::string& key) const {
+  const double v = number(key);
+  if (!(v >= 0)) throw error(key, "expected a number >= 0, found " + std::to_string(v));
+  return v;
+}
+double JsonReader::nonNegative(const std::string& key, double fallback) const {
+  return has(key) ? nonNegative(key) : fallback;
+}
+double JsonReader::inRange(const std::string& key, double lo, double hi) const {
+  const double v = number(key);
+  if (v < lo || v > hi) {
+    std::ostringstream msg;
+    msg << "expected a number in [" << lo << ", " << hi << "], found " << v;
+    throw error(key, msg.str());
+  }
+  return v;
+}
+double JsonReader::inRange(const std::string& key, double lo, double hi, double fallback) const {
+  return has(key) ? inRange(key, lo, hi) : fallback;
+}
+long long JsonReader::integer(const std::string& key) const {
+  return at(key, Json::value_t::number_integer, "an integer").get<long long>();
+}
+long long JsonReader::integer(const std::string& key, long long fallback) const {
+  return has(key) ? integer(key) : fallback;
+}
+long long JsonReader::integerInRange(const std::string& key, long long lo, long long hi) const {
+  const long long v = integer(key);
+  if (v < lo || v > hi)
+    throw error(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                         "], found " + std::to_string(v));
+  return v;
+}
+long long JsonReader::integerInRange(const std::string& key, long long lo, long long hi,
+                                     long long fallback) const {
+  return has(key) ? integerInRange(key, lo, hi) : fallback;
+}
+bool JsonReader::boolean(const std::string& key) const {
+  return at(key, Json::value_t::boolean, "true or false").get<bool>();
+}
+bool JsonReader::boolean(const std::string& key, bool fallback) const {
+  return has(key) ? boolean(key) : fallback;
+}
+std::string JsonReader::string(const std::string& key) const {
+  return at(key, Json::value_t::string, "a string").get<std::string>();
+}
+std::string JsonReader::string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+std::string JsonReader::oneOf(const std::string& key, std::initializer_list<const char*> choices) const {
+  const std::string v = string(key);
+  for (const char* c : choices)
+    if (v == c) return v;
+  throw error(key, "expected one of " + quoteList(choices) + ", found '" + v + "'");
+}
+std::string JsonReader::oneOf(const std::string& key, std::initializer_list<const char*> choices,
+                              const std::string& fallback) const {
+  return has(key) ? oneOf(key, choices) : fallback;
+}
+
+std::vector<double> JsonReader::numbers(const std::string& key) const {
+  const Json& arr = at(key, Json::value_t::array, "an array of numbers");
+  std::vector<double> out;
+  out.reserve(arr.size());
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!arr[i].is_number()) throw error(item, "expected a number, found " + describe(arr[i]));
+    const double v = arr[i].get<double>();
+    if (!std::isfinite(v)) throw error(item, "expected a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+Eigen::VectorXd JsonReader::vector(const std::string& key, int size) const {
+  const std::vector<double> values = numbers(key);
+  if (size >= 0 && values.size() != static_cast<std::size_t>(size))
+    throw error(key, "expected " + std::to_string(size) + " numbers, found " + std::to_string(values.size()));
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+Eigen::VectorXd JsonReader::vector(const std::string& key, int size, const Eigen::VectorXd& fallback) const {
+  return has(key) ? vector(key, size) : fallback;
+}
+
+std::vector<std::string> JsonReader::strings(const std::string& key) const {
+  const Json& arr = at(key, Json::value_t::array, "an array of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    if (!arr[i].is_string())
+      throw error(key + "[" + std::to_string(i) + "]", "expected a string, found " + describe(arr[i]));
+    out.push_back(arr[i].get<std::string>());
+  }
+  return out;
+}
+
+JsonReader JsonReader::object(const std::string& key) const {
+  return JsonReader(at(key, Json::value_t::object, "an object"), file_, childPath(key));
+}
+
+std::vector<JsonReader> JsonReader::objects(const std::string& key) const {
+  const Json& arr = at(key, Json::value_t::array, "an array of objects");
+  std::vector<JsonReader> out;
+  out.reserve(arr.size());
+  for (std::size_t i = 0; i < arr.size(); ++i)
+    out.emplace_back(arr[i], file_, childPath(key) + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+const Json& JsonReader::raw(const std::string& key) const {
+  seen_.insert(key);
+  const auto it = object_->find(key);
+  if (it == object_->end()) throw error(key, "missing");
+  return *it;
+}
+
+void JsonReader::finish() const {
+  for (const auto& item : object_->items())
+    if (seen_.count(item.key()) == 0) throw error(item.key(), "unknown key");
+}
+
+void applyOverride(Json& root, const std::string& assignment, const std::string& source) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError({source, 0, 0, ""}, "expected key.path=value, found '" + assignment + "'");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+
+  Json value;
+  try {
+    value = Json::parse(text);
+  } catch (const Json::parse_error&) {
+    value = text;  // a bare word such as hunt_crossley is a string
+  }
+
+  Json* node = &root;
+  std::string walked;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError({source, 0, 0, path}, "empty component in key path");
+    const bool last = dot == std::string::npos;
+    walked = walked.empty() ? part : walked + "." + part;
+    if (node->is_array()) {
+      char* end = nullptr;
+      const unsigned long index = std::strtoul(part.c_str(), &end, 10);
+      if (*end != '\0' || index >= node->size())
+        throw InputError({source, 0, 0, walked}, "not a valid index into an array of " +
+                                                     std::to_string(node->size()));
+      node = &(*node)[index];
+    } else if (node->is_object()) {
+      if (last) {
+        (*node)[part] = value;
+        return;
+      }
+      const auto it = node->find(part);
+      if (it == node->end()) throw InputError({source, 0, 0, walked}, "no such key to override");
+      node = &*it;
+    } else {
+      throw InputError({source, 0, 0, walked}, std::string("cannot descend into a ") + jsonTypeName(*node));
+    }
+    if (last) {
+      *node = value;
+      return;
+    }
+    start = dot + 1;
+  }
+}
+
+}  // namespace common

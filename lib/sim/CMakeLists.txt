@@ -1,0 +1,3 @@
+# skill::sim — Bullet (double precision) worlds, contact models, F/T sensor, impedance-controlled flange.
+# Bullet stays private: no Bullet type appears in a public header.
+skill_add_library(NAME sim DEPS skill::common Eigen3::Eigen PRIVATE_DEPS PkgConfig::BULLET)

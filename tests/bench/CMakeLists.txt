@@ -1,0 +1,13 @@
+# Google Benchmark binaries, one per library: tests/bench/bench_<lib>.cpp -> bench_<lib>.
+find_package(benchmark REQUIRED)
+foreach(lib IN ITEMS dmp bt bls sim tasks)
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/bench_${lib}.cpp)
+  if(EXISTS ${src})
+    add_executable(bench_${lib} ${src})
+    target_link_libraries(bench_${lib} PRIVATE skill::${lib} benchmark::benchmark_main)
+    target_compile_definitions(bench_${lib} PRIVATE SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    skill_set_warnings(bench_${lib})
+    list(APPEND bench_targets bench_${lib})
+  endif()
+endforeach()
+add_custom_target(benchmarks DEPENDS ${bench_targets})
