@@ -1,0 +1,68 @@
+#pragma once
+// CONTRACT DRAFT (foundation): the public face of lib/sim that lib/tasks codes against.
+// The sim implementation may add to it; it must not remove or rename what is here without
+// updating lib/tasks in the same commit. No Bullet type may appear in this header.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world_spec.hpp"
+
+namespace sim {
+
+using Wrench = Eigen::Matrix<double, 6, 1>;  ///< force (N) then torque (N·m)
+
+/// Ground truth of the scene. For evaluation and logging only: a policy must never read it.
+struct GroundTruth {
+  Eigen::Isometry3d ring_pose = Eigen::Isometry3d::Identity();  ///< peg-ring worlds
+  bool peg_inserted = false;        ///< peg tip below the ring's top face inside the hole
+  double peg_insertion_depth_m = 0; ///< how far the tip is below the ring's top face (<0: above)
+  std::vector<Eigen::Vector3d> part_positions;  ///< tabletop worlds
+};
+
+/// An external load on the flange over a time window (a human push, a drag), in the world frame.
+struct Disturbance {
+  double start_s = 0;
+  double duration_s = 0;
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();
+};
+
+/// Live state of one world built from a WorldSpec. Owns the Bullet objects. Not copyable.
+class World {
+ public:
+  World(const WorldSpec& spec, std::uint64_t seed);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// One physics step of spec().dt_s: impedance law, disturbances, Bullet step, sensor sampling.
+  /// Throws sim::PhysicsError on a blow-up (NaN, deep penetration, bodies flying off).
+  void step();
+  double time_s() const;
+  const WorldSpec& spec() const;
+
+  /// Impedance set point of the flange (world frame) and an optional feed-forward wrench.
+  void commandFlangePose(const Eigen::Isometry3d& target);
+  void commandFeedforward(const Wrench& wrench_world);
+  Eigen::Isometry3d flangePose() const;
+  Eigen::Isometry3d toolTipPose() const;  ///< peg tip or wiper centre
+  Eigen::Matrix<double, 6, 1> flangeTwist() const;  ///< linear (m/s) then angular (rad/s), world frame
+
+  /// The F/T sensor's latest sample: sensor frame, tared, with the configured noise/bias/filter.
+  Wrench sensorWrench() const;
+
+  void addDisturbance(const Disturbance& d);
+
+  GroundTruth groundTruth() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sim
