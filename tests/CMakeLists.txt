@@ -34,3 +34,14 @@ skill_add_test_dir(harness LIBS harness_cli)
 if(TARGET test_harness)
   add_dependencies(test_harness harness)
 endif()
+
+# Install/export rules: another CMake project can find_package(skill_harness) and link skill::<lib>.
+set(consumer_link_flags "")
+if(SKILL_SANITIZE)
+  set(consumer_link_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME "foundation: installed libraries work through find_package"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/consumer-scratch "-DLINK_FLAGS=${consumer_link_flags}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
+set_tests_properties("foundation: installed libraries work through find_package" PROPERTIES LABELS foundation)
