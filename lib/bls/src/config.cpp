@@ -1,0 +1,79 @@
+#include "bls/config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bls {
+
+const char* toString(UpdateMethod method) {
+  switch (method) {
+    case UpdateMethod::greville: return "greville";
+    case UpdateMethod::recursive_ridge: return "recursive_ridge";
+  }
+  return "?";
+}
+
+UpdateMethod updateMethodFromString(const std::string& name) {
+  if (name == "greville") return UpdateMethod::greville;
+  if (name == "recursive_ridge") return UpdateMethod::recursive_ridge;
+  throw std::invalid_argument("bls update method '" + name + "': expected greville or recursive_ridge");
+}
+
+void Config::validate() const {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("bls::Config::" + what); };
+  if (feature_windows < 1) fail("feature_windows must be >= 1");
+  if (nodes_per_window < 1) fail("nodes_per_window must be >= 1");
+  if (enhancement_nodes < 0) fail("enhancement_nodes must be >= 0");
+  if (!(shrink > 0.0) || !std::isfinite(shrink)) fail("shrink must be finite and > 0");
+  if (!(ridge >= 0.0) || !std::isfinite(ridge)) fail("ridge must be finite and >= 0");
+  if (update == UpdateMethod::recursive_ridge && !(ridge > 0.0))
+    fail("ridge must be > 0 for update recursive_ridge (P = (A^T A + ridge I)^-1 must exist)");
+  if (!(lasso_weight >= 0.0) || !std::isfinite(lasso_weight)) fail("lasso_weight must be finite and >= 0");
+  if (lasso_iterations < 1) fail("lasso_iterations must be >= 1");
+  if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) fail("rank_tolerance must be in (0, 1)");
+}
+
+Config configFromJson(const common::JsonReader& reader) {
+  Config c;
+  c.feature_windows = static_cast<int>(reader.integerInRange("feature_windows", 1, 100000, c.feature_windows));
+  c.nodes_per_window = static_cast<int>(reader.integerInRange("nodes_per_window", 1, 100000, c.nodes_per_window));
+  c.enhancement_nodes =
+      static_cast<int>(reader.integerInRange("enhancement_nodes", 0, 1000000, c.enhancement_nodes));
+  c.shrink = reader.positive("shrink", c.shrink);
+  c.ridge = reader.nonNegative("ridge", c.ridge);
+  if (reader.has("seed")) {
+    const common::Json& seed = reader.raw("seed");
+    if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+      throw reader.error("seed", "expected a non-negative integer");
+    c.seed = seed.get<std::uint64_t>();
+  }
+  c.update = updateMethodFromString(
+      reader.oneOf("update", {"greville", "recursive_ridge"}, toString(c.update)));
+  c.sparse_autoencoder = reader.boolean("sparse_autoencoder", c.sparse_autoencoder);
+  c.lasso_weight = reader.nonNegative("lasso_weight", c.lasso_weight);
+  c.lasso_iterations = static_cast<int>(reader.integerInRange("lasso_iterations", 1, 100000, c.lasso_iterations));
+  c.rank_tolerance = reader.inRange("rank_tolerance", 1e-300, 0.5, c.rank_tolerance);
+  reader.finish();
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw reader.error("", e.what());
+  }
+  return c;
+}
+
+common::Json configToJson(const Config& c) {
+  return common::Json{{"feature_windows", c.feature_windows},
+                      {"nodes_per_window", c.nodes_per_window},
+                      {"enhancement_nodes", c.enhancement_nodes},
+                      {"shrink", c.shrink},
+                      {"ridge", c.ridge},
+                      {"seed", c.seed},
+                      {"update", toString(c.update)},
+                      {"sparse_autoencoder", c.sparse_autoencoder},
+                      {"lasso_weight", c.lasso_weight},
+                      {"lasso_iterations", c.lasso_iterations},
+                      {"rank_tolerance", c.rank_tolerance}};
+}
+
+}  // namespace bls

@@ -1,0 +1,140 @@
+// The "bls_model" JSON file: everything needed to predict bit-identically and to keep learning exactly.
+#include <cmath>
+#include <stdexcept>
+
+#include "bls/broad_learning_system.hpp"
+#include "common/atomic_file.hpp"
+
+namespace bls {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+common::Json matrixToJson(const Eigen::MatrixXd& M) {
+  common::Json rows = common::Json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    common::Json row = common::Json::array();
+    for (Eigen::Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+common::Json vectorToJson(const Eigen::VectorXd& v) {
+  common::Json a = common::Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+// An array of `rows` arrays of `cols` finite numbers (a negative count accepts any).
+Eigen::MatrixXd readMatrix(const common::JsonReader& r, const std::string& key, Eigen::Index rows, Eigen::Index cols) {
+  const common::Json& j = r.raw(key);
+  if (!j.is_array()) throw r.error(key, std::string("expected an array of rows, found ") + common::jsonTypeName(j));
+  if (rows >= 0 && static_cast<Eigen::Index>(j.size()) != rows)
+    throw r.error(key, "expected " + std::to_string(rows) + " rows, found " + std::to_string(j.size()));
+  const Eigen::Index n = static_cast<Eigen::Index>(j.size());
+  Eigen::Index m = cols;
+  if (m < 0) m = n > 0 && j[0].is_array() ? static_cast<Eigen::Index>(j[0].size()) : 0;
+  Eigen::MatrixXd M(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const common::Json& row = j[static_cast<std::size_t>(i)];
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != m)
+      throw r.error(where, "expected an array of " + std::to_string(m) + " numbers");
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const common::Json& v = row[static_cast<std::size_t>(c)];
+      if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw r.error(where + "[" + std::to_string(c) + "]", "expected a finite number");
+      M(i, c) = v.get<double>();
+    }
+  }
+  return M;
+}
+
+}  // namespace
+
+common::Json BroadLearningSystem::toJson() const {
+  if (!fitted_) throw std::logic_error("BroadLearningSystem::toJson: model is not fitted");
+  common::Json doc;
+  doc["kind"] = "bls_model";
+  doc["format_version"] = kFormatVersion;
+  doc["config"] = configToJson(config_);
+  doc["normalizer"] = {{"mean", vectorToJson(normalizer_.mean.transpose())},
+                       {"scale", vectorToJson(normalizer_.scale.transpose())}};
+  common::Json windows = common::Json::array();
+  for (const auto& w : windows_)
+    windows.push_back({{"weights_t", matrixToJson(w.weights_t)}, {"low", vectorToJson(w.low)},
+                       {"range", vectorToJson(w.range)}});
+  doc["feature_windows"] = std::move(windows);
+  common::Json groups = common::Json::array();
+  for (const auto& g : groups_) groups.push_back({{"weights_t", matrixToJson(g.weights_t)}, {"scale", g.scale}});
+  doc["enhancement_groups"] = std::move(groups);
+  doc["weights"] = matrixToJson(weights_);
+  doc["samples"] = {{"inputs", matrixToJson(samples_x_)}, {"targets", matrixToJson(samples_y_)}};
+  if (config_.update == UpdateMethod::greville)
+    doc["pseudo_inverse"] = matrixToJson(greville_.pseudoInverse());
+  else
+    doc["inverse_gram"] = matrixToJson(ridge_.inverseGram());
+  return doc;
+}
+
+void BroadLearningSystem::save(const std::string& path) const { common::writeFileAtomic(path, toJson().dump() + "\n"); }
+
+BroadLearningSystem BroadLearningSystem::load(const std::string& path) {
+  return fromJson(common::readJsonFile(path), path);
+}
+
+BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, const std::string& file) {
+  const common::JsonReader r(document, file);
+  if (r.string("kind") != "bls_model") throw r.error("kind", "expected \"bls_model\"");
+  if (r.integer("format_version") != kFormatVersion)
+    throw r.error("format_version", "unsupported version (this build reads " + std::to_string(kFormatVersion) + ")");
+  BroadLearningSystem m;
+  m.config_ = configFromJson(r.object("config"));
+  const common::JsonReader norm = r.object("normalizer");
+  m.normalizer_.mean = norm.vector("mean").transpose();
+  const Eigen::Index d = m.normalizer_.mean.size();
+  if (d < 1) throw norm.error("mean", "expected at least one input");
+  m.normalizer_.scale = norm.vector("scale", static_cast<int>(d)).transpose();
+  if ((m.normalizer_.scale.array() <= 0.0).any()) throw norm.error("scale", "expected positive numbers");
+  norm.finish();
+  const auto windows = r.objects("feature_windows");
+  if (windows.empty()) throw r.error("feature_windows", "expected at least one window");
+  for (const auto& w : windows) {
+    FeatureWindow win;
+    win.weights_t = readMatrix(w, "weights_t", -1, d + 1);
+    const int n = static_cast<int>(win.weights_t.rows());
+    if (n < 1) throw w.error("weights_t", "expected at least one node");
+    win.low = w.vector("low", n);
+    win.range = w.vector("range", n);
+    if ((win.range.array() <= 0.0).any()) throw w.error("range", "expected positive numbers");
+    w.finish();
+    m.windows_.push_back(std::move(win));
+  }
+  const Eigen::Index nf = m.featureNodes();
+  for (const auto& g : r.objects("enhancement_groups")) {
+    EnhancementGroup group;
+    group.weights_t = readMatrix(g, "weights_t", -1, nf + 1);
+    group.scale = g.positive("scale");
+    g.finish();
+    m.groups_.push_back(std::move(group));
+  }
+  const Eigen::Index k = m.nodes();
+  m.weights_ = readMatrix(r, "weights", k, -1);
+  if (m.weights_.cols() < 1) throw r.error("weights", "expected at least one output");
+  const common::JsonReader samples = r.object("samples");
+  m.samples_x_ = readMatrix(samples, "inputs", -1, d);
+  m.samples_y_ = readMatrix(samples, "targets", m.samples_x_.rows(), m.weights_.cols());
+  samples.finish();
+  m.fitted_ = true;
+  if (m.config_.update == UpdateMethod::greville) {
+    const Eigen::MatrixXd pinv = readMatrix(r, "pseudo_inverse", k, m.samples_x_.rows());
+    m.greville_ = GrevilleState(m.features(m.samples_x_), pinv);
+  } else {
+    m.ridge_ = RecursiveRidge(readMatrix(r, "inverse_gram", k, k));
+  }
+  r.finish();
+  return m;
+}
+
+}  // namespace bls
