@@ -1,0 +1,231 @@
+#include "dmp/rollout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+#include "common/input_error.hpp"
+#include "dmp/forcing_transform.hpp"
+#include "integration.hpp"
+
+namespace dmp {
+namespace {
+
+using Complex = std::complex<double>;
+
+common::InputError optionError(const std::string& key, const std::string& message) {
+  return common::InputError({"", 0, 0, key}, message);
+}
+
+// Spectral radius of one step of the unforced system in normalized time, step h = dt / tau.
+double amplification(double k, double d, double h, Integrator integrator) {
+  if (integrator == Integrator::rk4) {
+    const Complex root = std::sqrt(Complex(d * d - 4 * k, 0));
+    double rho = 0;
+    for (const Complex lambda : {(-d + root) / 2.0, (-d - root) / 2.0}) {
+      const Complex z = h * lambda;
+      rho = std::max(rho, std::abs(1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0));
+    }
+    return rho;
+  }
+  // x' = x + h v',  v' = v + h (-k x - d v)
+  const double a = 1 - h * h * k, b = h * (1 - h * d), c = -h * k, e = 1 - h * d;
+  const Complex half_trace = (a + e) / 2.0, disc = std::sqrt(Complex(half_trace.real() * half_trace.real() - (a * e - b * c), 0));
+  return std::max(std::abs(half_trace + disc), std::abs(half_trace - disc));
+}
+
+Eigen::VectorXd pointOrDefault(const std::optional<Eigen::VectorXd>& given, const Eigen::VectorXd& fallback,
+                               const char* key) {
+  if (!given) return fallback;
+  if (given->size() != fallback.size())
+    throw optionError(key, "has " + std::to_string(given->size()) + " components, the skill has " +
+                               std::to_string(fallback.size()));
+  if (!given->allFinite()) throw optionError(key, "must be finite (found NaN or Inf)");
+  return *given;
+}
+
+}  // namespace
+
+double maxStableStep_s(double k, double d, double tau_s, Integrator integrator) {
+  auto stable = [&](double h) { return amplification(k, d, h, integrator) <= 1.0 + 1e-12; };
+  double lo = 0, hi = 1e-3;
+  while (stable(hi) && hi < 1e3) {
+    lo = hi;
+    hi *= 2;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo * tau_s;
+}
+
+Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options) {
+  init(spec, options);
+  try {
+    auto transform = forcingTransform(options.variant.value_or(spec.variant), spec.demo_start, spec.demo_goal,
+                                      start_, goal_, options.scale_b, options.scale_c);
+    M_ = std::move(transform.matrix);
+    warnings_ = std::move(transform.warnings);
+  } catch (const std::invalid_argument& e) {
+    throw optionError("scale", e.what());
+  }
+}
+
+Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options, const Eigen::MatrixXd& forcing_matrix) {
+  init(spec, options);
+  if (forcing_matrix.rows() != spec.dimension() || forcing_matrix.cols() != spec.dimension())
+    throw optionError("forcing_matrix", "must be D x D");
+  M_ = forcing_matrix;
+}
+
+void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
+  try {
+    checkSkill(spec);
+  } catch (const std::invalid_argument& e) {
+    throw optionError("skill", e.what());
+  }
+  start_ = pointOrDefault(options.start, spec.demo_start, "start");
+  goal_ = pointOrDefault(options.goal, spec.demo_goal, "goal");
+  if (!std::isfinite(options.tau_s) || options.tau_s < 0) throw optionError("tau_s", "must be positive (0 = the skill's)");
+  tau_ = options.tau_s > 0 ? options.tau_s : spec.tau_s;
+  alpha_ = spec.alpha;
+  k_ = spec.k;
+  d_ = spec.d;
+  integrator_ = options.integrator;
+  max_dt_ = dmp::maxStableStep_s(k_, d_, tau_, integrator_);
+  if (!(options.dt_s > 0) || !std::isfinite(options.dt_s)) throw optionError("dt_s", "must be positive");
+  if (options.dt_s > max_dt_)
+    throw optionError("dt_s", std::to_string(options.dt_s) + " s exceeds the " + toString(integrator_) +
+                                  " stability limit " + std::to_string(max_dt_) + " s for this skill (k, d, tau)");
+  if (!(options.convergence_tol_m > 0)) throw optionError("convergence_tol_m", "must be positive");
+  if (!(options.max_duration_factor >= 1)) throw optionError("max_duration_factor", "must be at least 1");
+  if (!(options.phase_stop_gain_per_m2 >= 0) || !std::isfinite(options.phase_stop_gain_per_m2))
+    throw optionError("phase_stop_gain_per_m2", "must be >= 0");
+  run_on_ = options.run_on;
+  tol_m_ = options.convergence_tol_m;
+  max_factor_ = options.max_duration_factor;
+  gain_ = options.phase_stop_gain_per_m2;
+  W_ = spec.weights;
+  basis_ = BasisEvaluator(spec.basis);
+  const Eigen::Index D = spec.dimension();
+  x_ = start_;
+  v_ = Eigen::VectorXd::Zero(D);
+  xd_ = Eigen::VectorXd::Zero(D);
+  f0_.resize(D);
+  f1_.resize(D);
+  f2_.resize(D);
+  raw_.resize(D);
+  phi_.resize(basis_.maxWindow());
+}
+
+double Rollout::phase() const { return std::exp(-alpha_ * t_phase_ / tau_); }
+
+bool Rollout::done() const {
+  if (t_phase_ < tau_ * (1 - 1e-12)) return false;
+  if (!run_on_) return true;
+  if (t_phase_ >= max_factor_ * tau_) return true;
+  return (goal_ - x_).norm() <= tol_m_ && tau_ * xd_.norm() <= tol_m_;
+}
+
+void Rollout::forcingAt(double phase_time_s, double* out) {
+  const double s = std::exp(-alpha_ * phase_time_s / tau_);
+  const BasisWindow window = basis_.evaluate(s, phi_.data());
+  const Eigen::Index D = W_.rows();
+  raw_.setZero();
+  for (int j = 0; j < window.count; ++j) {
+    const double* w = W_.col(window.first + j).data();
+    const double p = phi_[j];
+    for (Eigen::Index r = 0; r < D; ++r) raw_[r] += p * w[r];
+  }
+  for (Eigen::Index r = 0; r < D; ++r) {
+    double acc = 0;
+    for (Eigen::Index c = 0; c < D; ++c) acc += M_(r, c) * raw_[c];
+    out[r] = s * acc;
+  }
+}
+
+void Rollout::step(double dt_s) { advance(dt_s, 1.0); }
+
+void Rollout::step(double dt_s, const Eigen::VectorXd& measured_position) {
+  const double factor = gain_ > 0 ? 1.0 + gain_ * (measured_position - x_).squaredNorm() : 1.0;
+  advance(dt_s, factor);
+}
+
+void Rollout::advance(double dt_s, double tau_factor) {
+  // In phase time the perturbed DMP is the unperturbed one, slowed down: h = dt_p / tau.
+  const double dt_phase = dt_s / tau_factor;
+  const double h = dt_phase / tau_;
+  const Eigen::Index D = x_.size();
+  if (cached_f0_time_ != t_phase_) forcingAt(t_phase_, f0_.data());
+  if (integrator_ == Integrator::rk4) {
+    forcingAt(t_phase_ + 0.5 * dt_phase, f1_.data());
+    forcingAt(t_phase_ + dt_phase, f2_.data());
+    for (Eigen::Index r = 0; r < D; ++r) detail::rk4Step(x_[r], v_[r], goal_[r], f0_[r], f1_[r], f2_[r], k_, d_, h);
+    f0_.swap(f2_);
+    cached_f0_time_ = t_phase_ + dt_phase;
+  } else {
+    for (Eigen::Index r = 0; r < D; ++r) detail::semiImplicitEulerStep(x_[r], v_[r], goal_[r], f0_[r], k_, d_, h);
+  }
+  t_phase_ += dt_phase;
+  t_ += dt_s;
+  const double inv_tau_e = 1.0 / (tau_ * tau_factor);
+  for (Eigen::Index r = 0; r < D; ++r) xd_[r] = v_[r] * inv_tau_e;
+}
+
+namespace {
+
+Trajectory integrate(Rollout& rollout, const SkillSpec& spec, const RolloutOptions& options) {
+  const Eigen::Index D = spec.dimension();
+  std::vector<double> times{0.0}, pos(rollout.position().data(), rollout.position().data() + D), vel(D, 0.0);
+  const double tau = rollout.tau_s();
+  const auto max_steps = static_cast<long long>(std::ceil(options.max_duration_factor * tau / options.dt_s)) + 2;
+  for (long long i = 0; i < max_steps && !rollout.done(); ++i) {
+    double dt = options.dt_s;
+    if (!options.run_on || rollout.phaseTime_s() < tau) dt = std::min(dt, tau - rollout.phaseTime_s());
+    if (dt <= tau * 1e-12) dt = options.dt_s;  // already on tau: only run-on continues
+    rollout.step(dt);
+    times.push_back(rollout.time_s());
+    pos.insert(pos.end(), rollout.position().data(), rollout.position().data() + D);
+    vel.insert(vel.end(), rollout.velocity().data(), rollout.velocity().data() + D);
+  }
+  Trajectory out;
+  out.columns = spec.columns;
+  const auto n = static_cast<Eigen::Index>(times.size());
+  out.t_s = Eigen::Map<const Eigen::VectorXd>(times.data(), n);
+  out.position = Eigen::Map<const Eigen::MatrixXd>(pos.data(), D, n);
+  out.velocity = Eigen::Map<const Eigen::MatrixXd>(vel.data(), D, n);
+  out.warnings = rollout.warnings();
+  return out;
+}
+
+}  // namespace
+
+Trajectory rolloutTrajectory(const SkillSpec& spec, const RolloutOptions& options) {
+  Rollout rollout(spec, options);
+  return integrate(rollout, spec, options);
+}
+
+Trajectory rolloutTrajectory(const SkillSpec& spec, const RolloutOptions& options,
+                             const Eigen::MatrixXd& forcing_matrix) {
+  Rollout rollout(spec, options, forcing_matrix);
+  return integrate(rollout, spec, options);
+}
+
+Eigen::MatrixXd sampleRollout(const SkillSpec& spec, const RolloutOptions& options, const Eigen::VectorXd& times_s) {
+  Rollout rollout(spec, options);
+  Eigen::MatrixXd out(spec.dimension(), times_s.size());
+  double t = 0;
+  for (Eigen::Index i = 0; i < times_s.size(); ++i) {
+    const double span = times_s(i) - t;
+    if (span < 0) throw optionError("times", "sample times must be increasing and >= 0");
+    const auto steps = static_cast<int>(std::ceil(span / options.dt_s - 1e-9));
+    for (int j = 0; j < steps; ++j) rollout.step(span / steps);
+    t = times_s(i);
+    out.col(i) = rollout.position();
+  }
+  return out;
+}
+
+}  // namespace dmp
