@@ -1,0 +1,164 @@
+#pragma once
+// The static description of an experiment batch (kind "experiment"), parsed from experiments/*.json.
+// MuJoCo-like split: this is the spec; the live state of a run lives in the trial runner.
+//
+// Paths in the file (world, tree, skills) are relative to the experiment file's folder. `--set key=value`
+// overrides apply to the experiment document, and those under `world.` to the world file's document, before
+// anything is validated, so an override is checked exactly like a value in the file.
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/json_file.hpp"
+
+namespace tasks {
+
+/// The two documents of an experiment after --set overrides, before validation.
+struct ExperimentSource {
+  std::string path;        ///< experiment file as given
+  std::string world_path;  ///< resolved path of its world file
+  common::Json experiment;
+  common::Json world;
+};
+
+enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random };
+const char* policyTypeName(PolicyType type);
+
+/// The Broad Learning System's structure (lib/bls Config) as read from the file.
+struct BlsSettings {
+  int feature_windows = 6;
+  int nodes_per_window = 10;
+  int enhancement_nodes = 100;
+  double shrink = 0.8;
+  double ridge = 1e-3;
+};
+
+struct PolicySpec {
+  PolicyType type = PolicyType::Bls;
+  BlsSettings bls;
+  int calibration_directions = 8;        ///< K probes of the paper's Fig. 12 (blue points)
+  double calibration_radius_m = 0.002;   ///< at 2 mm from the true centre
+  double search_radius_m = 0.005;        ///< the uncertainty disk of `random`, the extent of `spiral`
+  double spiral_pitch_m = 0.001;         ///< radial gap between turns; must be <= the clearance
+  double spiral_step_m = 0.001;          ///< arc length between successive spiral probes
+  double max_correction_m = 0.008;       ///< learned corrections are clipped to this length (safety)
+};
+
+/// Where the first insertion of a trial starts: uniform over the annulus r in [min, max] around the ring
+/// centre ("area": uniform density per area, the default; "radius": r itself uniform).
+struct InitialOffsetSpec {
+  double min_radius_m = 0.001;
+  double max_radius_m = 0.005;
+  std::string density = "area";
+};
+
+struct TrialsSpec {
+  int insertions = 100;    ///< learning trials per run, not counting the table's window
+  int max_attempts = 30;   ///< attempt budget per insertion; an exhausted budget counts as max_attempts
+  InitialOffsetSpec initial_offset;
+};
+
+/// The motion of one attempt, in the ring's nominal frame (z up from the ring's top face).
+struct MotionSpec {
+  double approach_height_m = 0.01;  ///< peg tip above the ring's top face while moving between points
+  double insert_depth_m = 0.012;    ///< commanded tip depth below the ring's top face at the end of the descent
+  double transfer_duration_s = 0.25;
+  double descend_duration_s = 0.35;
+  double retract_duration_s = 0.2;
+  double settle_s = 0.08;           ///< the wrench is averaged over this window after contact settles
+  double attempt_timeout_s = 3.0;   ///< an attempt that neither contacts nor ends is a failure
+};
+
+/// Sensing as in the paper: contact when |f| > h1, success when |f - f_d| < h2. The wrench distance uses
+/// torques divided by `torque_length_m`, so both halves are in newtons.
+struct SensingSpec {
+  double contact_threshold_n = 2.0;   ///< h1
+  double success_threshold_n = 3.0;   ///< h2
+  double torque_length_m = 0.019;
+};
+
+/// An event of a disturbance profile. `every`/`first` select the insertions it hits (insertion index i
+/// with i >= first and (i - first) % every == 0); `attempt` is the 1-based attempt during which it starts.
+struct DisturbanceSpec {
+  enum class Type { FlangePush, RingBump, SensorDrift };
+  Type type = Type::FlangePush;
+  int first = 0;
+  int every = 1;
+  int attempt = 1;
+  double start_s = 0.0;       ///< after the attempt starts
+  double duration_s = 0.0;
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();          ///< flange_push
+  Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();   ///< ring_bump
+  Eigen::Matrix<double, 6, 1> rate_per_s = Eigen::Matrix<double, 6, 1>::Zero();  ///< sensor_drift (N/s, N·m/s)
+};
+const char* disturbanceTypeName(DisturbanceSpec::Type type);
+
+struct TableSpec {
+  std::vector<int> checkpoints{0, 5, 10, 20, 50, 100};
+  int window = 5;  ///< a checkpoint c averages insertions [c, c + window)
+};
+
+struct SeedsSpec {
+  std::uint64_t first = 1;
+  int count = 10;
+};
+
+/// One axis of a sweep: a key path (as for --set) and its values.
+struct SweepAxis {
+  std::string key;
+  std::vector<common::Json> values;
+};
+
+struct ExperimentSpec {
+  std::string path;
+  std::string name;
+  std::string description;
+  std::string task;  ///< "peg_ring"
+  std::string world_path;
+  std::string tree_path;
+  std::map<std::string, std::string> skill_paths;  ///< role -> resolved path
+  double bt_rate_hz = 100.0;
+  SeedsSpec seeds;
+  PolicySpec policy;
+  TrialsSpec trials;
+  MotionSpec motion;
+  SensingSpec sensing;
+  std::vector<DisturbanceSpec> disturbances;
+  std::string disturbance_profile = "nominal";
+  TableSpec table;
+  std::vector<SweepAxis> sweep;
+  common::Json experiment_document;  ///< after overrides: the config echo of summary.json
+  common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
+
+  /// Insertions run per seed: the learning trials plus the last checkpoint's window.
+  int totalInsertions() const;
+};
+
+/// Reads the experiment file and its world file and applies `overrides` ("key.path=value"; "world.…" goes
+/// to the world document). Throws common::InputError naming the file (or --set) and the key.
+ExperimentSource loadExperimentSource(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Validates an experiment document. Throws common::InputError naming the file and key path.
+ExperimentSpec parseExperimentSpec(const ExperimentSource& source);
+
+/// loadExperimentSource + parseExperimentSpec.
+ExperimentSpec loadExperimentSpec(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// One point of the sweep's product: a group of runs.
+struct SweepPoint {
+  std::string name;                      ///< "policy.type=spiral,world.contact.model=linear"; "" without sweep
+  std::vector<std::string> assignments;  ///< as --set strings
+};
+
+/// The product of the sweep's axes in file order (the last axis varies fastest); one empty point without sweep.
+std::vector<SweepPoint> expandSweep(const ExperimentSpec& spec);
+
+/// `source` with the point's assignments applied, validated. Errors name the sweep key.
+ExperimentSpec specForPoint(const ExperimentSource& source, const SweepPoint& point);
+
+/// Parses "A..B" (inclusive) or a single seed "A".
+std::vector<std::uint64_t> parseSeedRange(const std::string& text);
+
+}  // namespace tasks

@@ -1,0 +1,77 @@
+// The experiment file format: defaults, overrides (experiment and world), sweeps, and clear errors.
+#include <catch2/catch.hpp>
+
+#include "experiment_fixture.hpp"
+#include "tasks/experiment_spec.hpp"
+
+using Catch::Matchers::Contains;
+using tasks_test::writeExperiment;
+
+TEST_CASE("a minimal experiment parses with documented defaults") {
+  test_support::TempDir dir;
+  const auto spec = tasks::loadExperimentSpec(writeExperiment(dir));
+  CHECK(spec.name == "t");
+  CHECK(spec.policy.type == tasks::PolicyType::Spiral);
+  CHECK(spec.seeds.first == 3);
+  CHECK(spec.seeds.count == 2);
+  CHECK(spec.trials.max_attempts == 7);
+  CHECK(spec.table.checkpoints == std::vector<int>{0, 5, 10, 20, 50, 100});
+  CHECK(spec.totalInsertions() == 105);  // 100 + the window, beyond the 4 learning trials
+  CHECK(spec.skill_paths.at("descend") == (dir.path() / "s2.json").string());
+  CHECK(spec.world_document.at("contact").at("model") == "linear");
+}
+
+TEST_CASE("set overrides reach the experiment and under world the world file") {
+  test_support::TempDir dir;
+  const auto spec = tasks::loadExperimentSpec(
+      writeExperiment(dir), {"policy.type=random", "world.contact.model=hunt_crossley", "trials.max_attempts=9"});
+  CHECK(spec.policy.type == tasks::PolicyType::Random);
+  CHECK(spec.trials.max_attempts == 9);
+  CHECK(spec.world_document.at("contact").at("model") == "hunt_crossley");
+  CHECK(spec.experiment_document.at("policy").at("type") == "random");
+}
+
+TEST_CASE("bad experiment input names the file and the key") {
+  test_support::TempDir dir;
+  const auto expect = [&](const std::string& extra, const std::vector<std::string>& sets, const std::string& what) {
+    INFO(extra << " " << what);
+    const auto path = writeExperiment(dir, extra);
+    try {
+      tasks::loadExperimentSpec(path, sets);
+      FAIL("no error");
+    } catch (const common::InputError& e) {
+      CHECK_THAT(e.what(), Contains(what));
+    }
+  };
+  expect(R"(, "typo_key": 1)", {}, "typo_key");
+  expect(R"(, "sensing": {"contact_threshold_n": -1})", {}, "sensing.contact_threshold_n");
+  expect(R"(, "table": {"checkpoints": [0, 10, 5]})", {}, "table.checkpoints");
+  expect(R"(, "disturbances": [{"type": "quake"}])", {}, "disturbances[0].type");
+  expect("", {"policy.type=magic"}, "policy.type");
+  expect("", {"policy.spiral_pitch_m=0.002"}, "clearance");
+  expect("", {"trials.max_attempts=0"}, "trials.max_attempts");
+  expect("", {"nosuch.key=1"}, "--set");
+  expect("", {"tree=missing.xml"}, "tree");
+}
+
+TEST_CASE("a sweep expands into the product of its axes in file order") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(
+      dir, R"(, "sweep": {"policy.type": ["spiral", "random"], "world.contact.model": ["linear", "rigid", "hunt_crossley"]})");
+  const auto source = tasks::loadExperimentSource(path);
+  const auto spec = tasks::parseExperimentSpec(source);
+  const auto points = tasks::expandSweep(spec);
+  REQUIRE(points.size() == 6);
+  CHECK(points[0].name == "policy.type=spiral,world.contact.model=linear");
+  CHECK(points[5].name == "policy.type=random,world.contact.model=hunt_crossley");
+  const auto p4 = tasks::specForPoint(source, points[4]);
+  CHECK(p4.policy.type == tasks::PolicyType::Random);
+  CHECK(p4.world_document.at("contact").at("model") == "rigid");
+  CHECK(tasks::expandSweep(tasks::loadExperimentSpec(writeExperiment(dir))).size() == 1);
+}
+
+TEST_CASE("seed ranges are inclusive and reject nonsense") {
+  CHECK(tasks::parseSeedRange("3..5") == std::vector<std::uint64_t>{3, 4, 5});
+  CHECK(tasks::parseSeedRange("7") == std::vector<std::uint64_t>{7});
+  for (const char* bad : {"5..3", "a..b", "", "1..", "-1..2"}) CHECK_THROWS_AS(tasks::parseSeedRange(bad), common::InputError);
+}
