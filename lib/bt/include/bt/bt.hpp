@@ -1,0 +1,15 @@
+#pragma once
+// The behavior-tree engine: BehaviorTree.CPP v4 XML, node semantics and ports; see lib/bt/README.md.
+#include "bt/blackboard.hpp"
+#include "bt/control_nodes.hpp"
+#include "bt/convert.hpp"
+#include "bt/decorator_nodes.hpp"
+#include "bt/dot.hpp"
+#include "bt/entry.hpp"
+#include "bt/factory.hpp"
+#include "bt/leaf_nodes.hpp"
+#include "bt/node.hpp"
+#include "bt/ports.hpp"
+#include "bt/status.hpp"
+#include "bt/trace.hpp"
+#include "bt/tree.hpp"

@@ -1,0 +1,84 @@
+#pragma once
+// The node registry and the BehaviorTree.CPP v4 XML reader.
+//
+//   bt::Factory factory;                      // built-in control nodes and decorators are registered
+//   factory.registerNodeType<Insert>("Insert");   // Insert(const std::string&, const bt::NodeConfig&)
+//   factory.registerSimpleCondition("Inserted", [](bt::Node& n) { ... });
+//   bt::Tree tree = factory.createTreeFromFile("experiments/trees/peg_ring.xml");
+//
+// Everything wrong with a file is a common::InputError naming the file and the XML line.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "bt/control_nodes.hpp"
+#include "bt/decorator_nodes.hpp"
+#include "bt/leaf_nodes.hpp"
+#include "bt/tree.hpp"
+
+namespace bt {
+
+using NodeBuilder = std::function<std::unique_ptr<Node>(const std::string& name, const NodeConfig& config)>;
+
+/// What the Factory knows of a node type (the static description).
+struct NodeManifest {
+  std::string id;
+  NodeCategory category = NodeCategory::Action;
+  PortsList ports;
+  NodeBuilder builder;
+};
+
+namespace detail {
+template <class T, class = void>
+struct HasProvidedPorts : std::false_type {};
+template <class T>
+struct HasProvidedPorts<T, std::void_t<decltype(T::providedPorts())>> : std::true_type {};
+
+template <class T>
+constexpr NodeCategory categoryOf() {
+  if constexpr (std::is_base_of_v<ConditionNode, T>) return NodeCategory::Condition;
+  else if constexpr (std::is_base_of_v<ActionNode, T>) return NodeCategory::Action;
+  else if constexpr (std::is_base_of_v<ControlNode, T>) return NodeCategory::Control;
+  else if constexpr (std::is_base_of_v<DecoratorNode, T>) return NodeCategory::Decorator;
+  else static_assert(sizeof(T) == 0, "derive from ConditionNode, ActionNode, ControlNode or DecoratorNode");
+}
+}  // namespace detail
+
+class Factory {
+ public:
+  /// Registers Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback, Parallel,
+  /// Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful, Repeat, Timeout, AlwaysSuccess, AlwaysFailure.
+  Factory();
+
+  /// T must be constructible from (const std::string& name, const NodeConfig&); its ports come from
+  /// a static T::providedPorts() if it has one. Throws std::logic_error if `id` is taken.
+  template <class T>
+  void registerNodeType(const std::string& id) {
+    static_assert(std::is_constructible_v<T, const std::string&, const NodeConfig&>,
+                  "node types need a constructor T(const std::string& name, const bt::NodeConfig& config)");
+    PortsList ports;
+    if constexpr (detail::HasProvidedPorts<T>::value) ports = T::providedPorts();
+    registerManifest({id, detail::categoryOf<T>(), std::move(ports),
+                      [](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
+                        return std::make_unique<T>(name, config);
+                      }});
+  }
+  void registerSimpleAction(const std::string& id, TickFunction fn, PortsList ports = {});
+  void registerSimpleCondition(const std::string& id, TickFunction fn, PortsList ports = {});
+  void registerManifest(NodeManifest manifest);
+
+  /// `source` names the text in errors. Throws common::InputError for anything wrong with the XML.
+  Tree createTreeFromText(const std::string& xml, const std::string& source = "<text>") const;
+  Tree createTreeFromFile(const std::string& path) const;
+
+  const NodeManifest* manifest(const std::string& id) const;
+  const std::map<std::string, NodeManifest>& manifests() const noexcept { return manifests_; }
+
+ private:
+  std::map<std::string, NodeManifest> manifests_;
+};
+
+}  // namespace bt

@@ -1,0 +1,144 @@
+#pragma once
+// The base of every node. A Node is live state (status, counts, bound ports) built by the Factory
+// from a static description (its registered type and XML element); it is owned by its bt::Tree.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bt/blackboard.hpp"
+#include "bt/ports.hpp"
+#include "bt/status.hpp"
+
+namespace bt {
+
+enum class NodeCategory { Action, Condition, Control, Decorator, SubTree };
+const char* toString(NodeCategory category) noexcept;
+
+class Node;
+
+/// Sees every status change of every node of a tree (also resets to Idle and halts).
+class TreeObserver {
+ public:
+  virtual ~TreeObserver() = default;
+  virtual void onTransition(const Node& node, Status from, Status to) = 0;
+};
+
+/// State shared by the nodes of one tree for the duration of a tick. Owned by the Tree.
+struct TreeContext {
+  double now_s = 0.0;            ///< the tree clock, read once at the start of each tick
+  std::uint64_t tick_index = 0;  ///< 1 for the first tick
+  std::vector<TreeObserver*> observers;
+  /// Running children that a reactive parent is about to move on from (see ReactiveSequence).
+  /// Capacity is reserved at creation, so ticks never allocate here.
+  std::vector<Node*> preempted;
+  /// Halts the preempted children: called before a stateful action starts.
+  void flushPreemptions();
+};
+
+/// A port after the tree was built: where its value lives.
+struct PortBinding {
+  std::string name;
+  PortDirection direction = PortDirection::Input;
+  const std::type_info* type = nullptr;
+  std::string type_name;
+  Entry* entry = nullptr;          ///< blackboard entry or `literal`
+  std::shared_ptr<Entry> literal;  ///< owns the value of a literal port
+  std::string key;                 ///< blackboard key; empty for a literal
+};
+
+/// What a node gets from the Factory at construction (constructor signature: (name, config)).
+struct NodeConfig {
+  std::string registration_id;
+  std::string path;  ///< unique within the tree, e.g. "MainTree/Sequence/Insert"
+  int uid = 0;       ///< index in Tree::nodes() (depth-first order)
+  int xml_line = 0;
+  Blackboard* blackboard = nullptr;
+  TreeContext* context = nullptr;
+  std::vector<PortBinding> ports;
+};
+
+/// Per-node counters, kept by the engine on every tick.
+struct NodeCounts {
+  std::uint64_t ticks = 0;
+  std::uint64_t successes = 0;
+  std::uint64_t failures = 0;
+};
+
+class Node {
+ public:
+  Node(std::string name, NodeConfig config, NodeCategory category);
+  virtual ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  /// Ticks the node: calls tick(), counts, records the new status, notifies observers.
+  Status executeTick();
+  /// Halts the node if it is Running (halt() is called exactly once), then sets it Idle.
+  void haltNode();
+
+  Status status() const noexcept { return status_; }
+  NodeCategory category() const noexcept { return category_; }
+  const std::string& name() const noexcept { return name_; }
+  const std::string& registrationId() const noexcept { return config_.registration_id; }
+  const std::string& path() const noexcept { return config_.path; }
+  int uid() const noexcept { return config_.uid; }
+  int xmlLine() const noexcept { return config_.xml_line; }
+  const NodeCounts& counts() const noexcept { return counts_; }
+  const std::vector<Node*>& children() const noexcept { return children_; }
+  const std::vector<PortBinding>& ports() const noexcept { return config_.ports; }
+  Blackboard& blackboard() const noexcept { return *config_.blackboard; }
+  /// Tree time of the current tick (s), from the tree's injected clock.
+  double now() const noexcept { return config_.context->now_s; }
+  std::uint64_t tickIndex() const noexcept { return config_.context->tick_index; }
+
+  /// Value of an input (or in/out) port. Throws LogicError for an unknown port, a type other than the
+  /// declared one, or a blackboard entry not yet written. Never allocates.
+  template <class T>
+  const T& getInput(std::string_view port) const {
+    return static_cast<const TypedEntry<T>&>(inputEntry(port, typeid(T))).value;
+  }
+  /// Writes an output (or in/out) port. Same errors as getInput.
+  template <class V>
+  void setOutput(std::string_view port, const V& value) {
+    using T = StoredType_t<V>;
+    Entry& e = outputEntry(port, typeid(T));
+    static_cast<TypedEntry<T>&>(e).value = value;
+    e.markWritten();
+  }
+  /// The binding of `port`, or nullptr.
+  const PortBinding* findPort(std::string_view port) const noexcept;
+
+  /// Checked after the children are attached; returns an error message, empty if fine.
+  virtual std::string validate() const { return {}; }
+
+ protected:
+  virtual Status tick() = 0;
+  /// Called by haltNode() when the node is Running: stop what runs (control nodes halt children).
+  virtual void halt() {}
+
+  void setStatus(Status status);
+  void haltChild(std::size_t index) { children_[index]->haltNode(); }
+  void haltChildren(std::size_t first = 0);
+  void resetChildren() { haltChildren(0); }
+  TreeContext& context() const noexcept { return *config_.context; }
+
+ private:
+  friend class TreeBuilder;
+  /// Called once by the builder after the children are attached: size per-child state here, so
+  /// that ticks never allocate.
+  virtual void afterChildrenAttached() {}
+  const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
+  Entry& outputEntry(std::string_view port, const std::type_info& type);
+  const PortBinding& binding(std::string_view port, const std::type_info& type) const;
+
+  std::string name_;
+  NodeConfig config_;
+  NodeCategory category_;
+  Status status_ = Status::Idle;
+  NodeCounts counts_;
+  std::vector<Node*> children_;  // owned by the Tree
+};
+
+}  // namespace bt

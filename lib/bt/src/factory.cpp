@@ -1,0 +1,85 @@
+#include "bt/factory.hpp"
+
+#include <stdexcept>
+
+#include "common/json_file.hpp"
+#include "tree_builder.hpp"
+
+namespace bt {
+namespace {
+
+class AlwaysSuccessNode final : public SyncActionNode {
+ public:
+  using SyncActionNode::SyncActionNode;
+
+ private:
+  Status onTick() override { return Status::Success; }
+};
+
+class AlwaysFailureNode final : public SyncActionNode {
+ public:
+  using SyncActionNode::SyncActionNode;
+
+ private:
+  Status onTick() override { return Status::Failure; }
+};
+
+}  // namespace
+
+Factory::Factory() {
+  registerNodeType<SequenceNode>("Sequence");
+  registerNodeType<SequenceWithMemoryNode>("SequenceWithMemory");
+  registerNodeType<ReactiveSequenceNode>("ReactiveSequence");
+  registerNodeType<FallbackNode>("Fallback");
+  registerNodeType<ReactiveFallbackNode>("ReactiveFallback");
+  registerNodeType<ParallelNode>("Parallel");
+  registerNodeType<InverterNode>("Inverter");
+  registerNodeType<ForceSuccessNode>("ForceSuccess");
+  registerNodeType<ForceFailureNode>("ForceFailure");
+  registerNodeType<RetryNode>("RetryUntilSuccessful");
+  registerNodeType<RepeatNode>("Repeat");
+  registerNodeType<TimeoutNode>("Timeout");
+  registerNodeType<AlwaysSuccessNode>("AlwaysSuccess");
+  registerNodeType<AlwaysFailureNode>("AlwaysFailure");
+}
+
+void Factory::registerManifest(NodeManifest manifest) {
+  if (manifest.id.empty()) throw std::logic_error("bt::Factory: empty node ID");
+  if (manifest.id == "SubTree" || manifest.id == "root" || manifest.id == "BehaviorTree")
+    throw std::logic_error("bt::Factory: '" + manifest.id + "' is reserved by the XML format");
+  if (!manifest.builder) throw std::logic_error("bt::Factory: node '" + manifest.id + "' has no builder");
+  const std::string id = manifest.id;
+  if (!manifests_.emplace(id, std::move(manifest)).second)
+    throw std::logic_error("bt::Factory: node ID '" + id + "' is already registered");
+}
+
+void Factory::registerSimpleAction(const std::string& id, TickFunction fn, PortsList ports) {
+  if (!fn) throw std::logic_error("bt::Factory: empty function for '" + id + "'");
+  registerManifest({id, NodeCategory::Action, std::move(ports),
+                    [fn](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
+                      return std::make_unique<SimpleActionNode>(name, config, fn);
+                    }});
+}
+
+void Factory::registerSimpleCondition(const std::string& id, TickFunction fn, PortsList ports) {
+  if (!fn) throw std::logic_error("bt::Factory: empty function for '" + id + "'");
+  registerManifest({id, NodeCategory::Condition, std::move(ports),
+                    [fn](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
+                      return std::make_unique<SimpleConditionNode>(name, config, fn);
+                    }});
+}
+
+const NodeManifest* Factory::manifest(const std::string& id) const {
+  const auto it = manifests_.find(id);
+  return it == manifests_.end() ? nullptr : &it->second;
+}
+
+Tree Factory::createTreeFromText(const std::string& xml, const std::string& source) const {
+  return TreeBuilder(*this, source).build(xml);
+}
+
+Tree Factory::createTreeFromFile(const std::string& path) const {
+  return createTreeFromText(common::readTextFile(path), path);
+}
+
+}  // namespace bt

@@ -1,0 +1,309 @@
+#include "tree_builder.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace bt {
+namespace {
+
+using tinyxml2::XMLAttribute;
+using tinyxml2::XMLElement;
+
+bool isExplicitTag(const char* tag) {
+  return std::strcmp(tag, "Action") == 0 || std::strcmp(tag, "Condition") == 0 || std::strcmp(tag, "Control") == 0 ||
+         std::strcmp(tag, "Decorator") == 0;
+}
+
+/// The registration ID of an element: <Sequence> or <Action ID="Insert">.
+const char* elementId(const XMLElement& el) {
+  if (isExplicitTag(el.Name())) return el.Attribute("ID");
+  return el.Name();
+}
+
+int childElementCount(const XMLElement& el) {
+  int n = 0;
+  for (const XMLElement* c = el.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) ++n;
+  return n;
+}
+
+/// "{key}" -> key ("{=}" -> the port's own name); anything else is a literal.
+bool blackboardKey(const std::string& text, const std::string& port, std::string& key) {
+  if (text.size() < 2 || text.front() != '{' || text.back() != '}') return false;
+  key = text.substr(1, text.size() - 2);
+  if (key == "=") key = port;
+  return true;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string portList(const PortsList& ports) {
+  if (ports.empty()) return "none";
+  std::string out;
+  for (const PortInfo& p : ports) out += (out.empty() ? "" : ", ") + p.name;
+  return out;
+}
+
+bool ignoredAttribute(const char* name) {
+  return std::strcmp(name, "name") == 0 || std::strcmp(name, "_description") == 0;
+}
+
+}  // namespace
+
+std::string displayName(const XMLElement& el) {
+  if (const char* n = el.Attribute("name"); n != nullptr && *n != '\0') return n;
+  if (std::strcmp(el.Name(), "SubTree") == 0 || isExplicitTag(el.Name())) {
+    if (const char* id = el.Attribute("ID")) return id;
+  }
+  return el.Name();
+}
+
+common::InputError TreeBuilder::error(const XMLElement* at, const std::string& message) const {
+  return common::InputError({source_, at != nullptr ? at->GetLineNum() : 0, 0, ""}, message);
+}
+
+Tree TreeBuilder::build(const std::string& xml) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw common::InputError({source_, doc.ErrorLineNum(), 0, ""}, std::string("malformed XML: ") + doc.ErrorStr());
+  const XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::strcmp(root->Name(), "root") != 0)
+    throw error(root, "the top element must be <root BTCPP_format=\"4\">");
+  for (const XMLAttribute* a = root->FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (std::strcmp(a->Name(), "BTCPP_format") == 0) {
+      if (std::strcmp(a->Value(), "4") != 0)
+        throw error(root, std::string("BTCPP_format=\"") + a->Value() + "\": only version 4 is supported");
+    } else if (std::strcmp(a->Name(), "main_tree_to_execute") != 0) {
+      throw error(root, std::string("unknown attribute '") + a->Name() + "' of <root>");
+    }
+  }
+  collectTrees(*root);
+  std::string main_id;
+  if (const char* m = root->Attribute("main_tree_to_execute")) {
+    main_id = m;
+    if (trees_.count(main_id) == 0) throw error(root, "main_tree_to_execute='" + main_id + "' names no <BehaviorTree>");
+  } else if (trees_.size() == 1) {
+    main_id = trees_.begin()->first;
+  } else {
+    throw error(root, trees_.empty() ? "no <BehaviorTree> in the file"
+                                     : "several <BehaviorTree> and no main_tree_to_execute to choose one");
+  }
+
+  tree_.blackboards_.push_back(std::make_unique<Blackboard>());
+  tree_.main_tree_id_ = main_id;
+  expanding_.push_back(main_id);
+  const XMLElement& top = treeRootElement(*trees_.at(main_id));
+  buildNode(top, *tree_.blackboards_.front(), main_id + "/" + displayName(top));
+
+  for (Node* node : tree_.nodes_) {
+    node->afterChildrenAttached();
+    if (const std::string problem = node->validate(); !problem.empty())
+      throw common::InputError({source_, node->xmlLine(), 0, ""}, node->registrationId() + ": " + problem);
+  }
+  tree_.context_->preempted.reserve(tree_.nodes_.size());
+  return std::move(tree_);
+}
+
+void TreeBuilder::collectTrees(const XMLElement& root) {
+  for (const XMLElement* el = root.FirstChildElement(); el != nullptr; el = el->NextSiblingElement()) {
+    const std::string tag = el->Name();
+    if (tag == "TreeNodesModel") continue;  // Groot2's node palette: informative only
+    if (tag == "include") throw error(el, "<include> is not supported: put every tree in one file");
+    if (tag != "BehaviorTree") throw error(el, "unexpected <" + tag + "> under <root> (expected <BehaviorTree>)");
+    const char* id = el->Attribute("ID");
+    if (id == nullptr || *id == '\0') throw error(el, "<BehaviorTree> without an ID attribute");
+    for (const XMLAttribute* a = el->FirstAttribute(); a != nullptr; a = a->Next())
+      if (std::strcmp(a->Name(), "ID") != 0 && !ignoredAttribute(a->Name()))
+        throw error(el, std::string("unknown attribute '") + a->Name() + "' of <BehaviorTree>");
+    if (!trees_.emplace(id, el).second) throw error(el, std::string("a second <BehaviorTree ID=\"") + id + "\">");
+  }
+}
+
+const XMLElement& TreeBuilder::treeRootElement(const XMLElement& behavior_tree) const {
+  if (childElementCount(behavior_tree) != 1)
+    throw error(&behavior_tree, std::string("<BehaviorTree ID=\"") + behavior_tree.Attribute("ID") +
+                                    "\"> must have exactly one root node, found " +
+                                    std::to_string(childElementCount(behavior_tree)));
+  return *behavior_tree.FirstChildElement();
+}
+
+Node& TreeBuilder::adopt(std::unique_ptr<Node> node) {
+  Node& ref = *node;
+  tree_.nodes_.push_back(node.get());
+  tree_.owned_.push_back(std::move(node));
+  return ref;
+}
+
+NodeConfig TreeBuilder::baseConfig(const XMLElement& el, const std::string& id, const std::string& path, Blackboard& bb) {
+  NodeConfig config;
+  config.registration_id = id;
+  config.path = path;
+  config.uid = static_cast<int>(tree_.nodes_.size());
+  config.xml_line = el.GetLineNum();
+  config.blackboard = &bb;
+  config.context = tree_.context_.get();
+  return config;
+}
+
+Node& TreeBuilder::buildNode(const XMLElement& el, Blackboard& bb, const std::string& path) {
+  if (std::strcmp(el.Name(), "SubTree") == 0) return buildSubTree(el, bb, path);
+  const char* id_attr = elementId(el);
+  if (id_attr == nullptr || *id_attr == '\0') throw error(&el, std::string("<") + el.Name() + "> without an ID attribute");
+  const std::string id = id_attr;
+  const NodeManifest* manifest = factory_.manifest(id);
+  if (manifest == nullptr) {
+    std::string best;
+    std::size_t best_d = 3;  // suggest only close spellings
+    for (const auto& [known, m] : factory_.manifests())
+      if (const std::size_t d = editDistance(id, known); d < best_d) best_d = d, best = known;
+    throw error(&el, "unknown node ID '" + id + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+  }
+  if (isExplicitTag(el.Name()) && std::strcmp(el.Name(), toString(manifest->category)) != 0)
+    throw error(&el, "<" + std::string(el.Name()) + " ID=\"" + id + "\">, but '" + id + "' is registered as " +
+                         toString(manifest->category));
+  const int kids = childElementCount(el);
+  switch (manifest->category) {
+    case NodeCategory::Control:
+      if (kids < 1) throw error(&el, "control node '" + id + "' needs at least one child");
+      break;
+    case NodeCategory::Decorator:
+      if (kids != 1) throw error(&el, "decorator '" + id + "' needs exactly one child, found " + std::to_string(kids));
+      break;
+    default:
+      if (kids != 0) throw error(&el, "leaf node '" + id + "' (" + toString(manifest->category) + ") cannot have children");
+  }
+  NodeConfig config = baseConfig(el, id, path, bb);
+  config.ports = bindPorts(el, *manifest, bb);
+  Node& node = adopt(manifest->builder(displayName(el), config));
+  buildChildren(el, node, bb);
+  return node;
+}
+
+void TreeBuilder::buildChildren(const XMLElement& el, Node& parent, Blackboard& bb) {
+  std::vector<const XMLElement*> kids;
+  std::map<std::string, int> name_uses;
+  for (const XMLElement* c = el.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    kids.push_back(c);
+    ++name_uses[displayName(*c)];
+  }
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    const std::string name = displayName(*kids[i]);
+    // Sibling names are not unique in general: the child index keeps paths unique.
+    const std::string path = parent.path() + "/" + name + (name_uses[name] > 1 ? "#" + std::to_string(i) : "");
+    Node& child = buildNode(*kids[i], bb, path);
+    parent.children_.push_back(&child);
+  }
+}
+
+Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, const std::string& path) {
+  const char* id_attr = el.Attribute("ID");
+  if (id_attr == nullptr || *id_attr == '\0') throw error(&el, "<SubTree> without an ID attribute");
+  const std::string id = id_attr;
+  const auto found = trees_.find(id);
+  if (found == trees_.end()) throw error(&el, "<SubTree ID=\"" + id + "\">: no <BehaviorTree> has that ID");
+  if (std::find(expanding_.begin(), expanding_.end(), id) != expanding_.end()) {
+    std::string chain;
+    for (const std::string& t : expanding_) chain += t + " -> ";
+    throw error(&el, "SubTree recursion: " + chain + id);
+  }
+  if (childElementCount(el) != 0) throw error(&el, "<SubTree> cannot have children");
+
+  tree_.blackboards_.push_back(std::make_unique<Blackboard>(tree_.blackboards_.front().get()));
+  Blackboard& child_bb = *tree_.blackboards_.back();
+  for (const XMLAttribute* a = el.FirstAttribute(); a != nullptr; a = a->Next()) {
+    const std::string key = a->Name();
+    const std::string value = a->Value();
+    if (key == "ID" || ignoredAttribute(a->Name())) continue;
+    if (key == "_autoremap") {
+      bool on = false;
+      if (!Convert<bool>::parse(value, on)) throw error(&el, "_autoremap='" + value + "' is not a bool");
+      if (on) child_bb.autoremap(parent_bb);
+      continue;
+    }
+    if (!key.empty() && key.front() == '_') throw error(&el, "SubTree attribute '" + key + "' is not supported");
+    std::string parent_key;
+    if (blackboardKey(value, key, parent_key)) child_bb.remap(key, parent_bb, parent_key);
+    else child_bb.setPendingLiteral(key, value);
+  }
+
+  Node& node = adopt(std::make_unique<SubTreeNode>(displayName(el), baseConfig(el, "SubTree", path, parent_bb), id));
+  expanding_.push_back(id);
+  const XMLElement& top = treeRootElement(*found->second);
+  Node& child = buildNode(top, child_bb, path + "/" + displayName(top));
+  expanding_.pop_back();
+  node.children_.push_back(&child);
+  return node;
+}
+
+std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const NodeManifest& manifest, Blackboard& bb) const {
+  const std::string& id = manifest.id;
+  for (const XMLAttribute* a = el.FirstAttribute(); a != nullptr; a = a->Next()) {
+    const std::string name = a->Name();
+    if (ignoredAttribute(a->Name()) || (name == "ID" && isExplicitTag(el.Name()))) continue;
+    if (!name.empty() && name.front() == '_')
+      throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported (no scripting pre/post conditions)");
+    const bool declared = std::any_of(manifest.ports.begin(), manifest.ports.end(),
+                                      [&](const PortInfo& p) { return p.name == name; });
+    if (!declared) throw error(&el, "'" + id + "' has no port '" + name + "' (declared: " + portList(manifest.ports) + ")");
+  }
+  std::vector<PortBinding> out;
+  for (const PortInfo& port : manifest.ports) {
+    PortBinding b;
+    b.name = port.name;
+    b.direction = port.direction;
+    b.type = port.type;
+    b.type_name = port.type_name;
+    const char* given = el.Attribute(port.name.c_str());
+    std::string text;
+    if (given != nullptr) text = given;
+    else if (port.default_text) text = *port.default_text;
+    else if (port.default_value && port.direction == PortDirection::Input) {
+      b.literal = port.default_value->clone();
+      b.entry = b.literal.get();
+      out.push_back(std::move(b));
+      continue;
+    } else {
+      throw error(&el, "'" + id + "' needs port '" + port.name + "' (" + port.type_name + ")");
+    }
+    const std::string where = "port '" + port.name + "' of '" + id + "'";
+    if (blackboardKey(text, port.name, b.key)) {
+      if (b.key.empty()) throw error(&el, where + ": empty blackboard key '{}'");
+      Entry* entry = nullptr;
+      try {
+        entry = &bb.getOrCreate(b.key, port.make_entry);
+      } catch (const LogicError& e) {
+        throw error(&el, where + ": " + e.what());
+      }
+      if (entry->type() != *port.type)
+        throw error(&el, where + " is " + port.type_name + ", but blackboard entry '" + b.key + "' holds " +
+                             entry->typeName());
+      b.entry = entry;
+    } else {
+      if (port.direction != PortDirection::Input)
+        throw error(&el, where + " is an output: it needs a blackboard key like {" + port.name + "}, not '" + text + "'");
+      if (!port.literal_allowed)
+        throw error(&el, where + " has type " + port.type_name + ", which has no literal form: use a {key}");
+      b.literal = port.make_entry();
+      if (!b.literal->assignFromText(text)) throw error(&el, where + ": '" + text + "' is not a " + port.type_name);
+      b.entry = b.literal.get();
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace bt
