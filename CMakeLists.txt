@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, when present, shares objects between build directories (release, asan, per-developer trees).
+find_program(SKILL_CCACHE ccache)
+if(SKILL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SKILL_CCACHE})
+endif()
+
 option(SKILL_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SKILL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKILL_BUILD_TESTS "Build the Catch2 tests" ON)
