@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/physics_error.hpp"
 #include "sim/world_spec.hpp"
 
 namespace sim {
@@ -20,14 +21,24 @@ struct GroundTruth {
   bool peg_inserted = false;        ///< peg tip below the ring's top face inside the hole
   double peg_insertion_depth_m = 0; ///< how far the tip is below the ring's top face (<0: above)
   std::vector<Eigen::Vector3d> part_positions;  ///< tabletop worlds
+  bool tool_in_contact = false;     ///< the tool touches anything but the flange (penetration > 0)
+  double max_penetration_m = 0;     ///< deepest contact in the scene this step
 };
 
 /// An external load on the flange over a time window (a human push, a drag), in the world frame.
+/// `force`: force_n and torque_nm act at the flange-frame origin for the whole window.
+/// `drag`: a hand grabs the flange at `start_s` and pulls it along a straight line to
+/// `displacement_m` away from where it was grabbed (linear ramp over the window), through a stiff
+/// spring (drag_stiffness_n_per_m, critically damped), then lets go.
 struct Disturbance {
+  enum class Kind { force, drag };
   double start_s = 0;
   double duration_s = 0;
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();
+  Kind kind = Kind::force;
+  Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
+  double drag_stiffness_n_per_m = 20000;
 };
 
 /// Live state of one world built from a WorldSpec. Owns the Bullet objects. Not copyable.
@@ -49,6 +60,12 @@ class World {
   /// Impedance set point of the flange (world frame) and an optional feed-forward wrench.
   void commandFlangePose(const Eigen::Isometry3d& target);
   void commandFeedforward(const Wrench& wrench_world);
+  /// Moves flange and tool rigidly to `flange_pose` at rest and sets it as the set point (a reset between
+  /// attempts; the rest of the scene is untouched). Clears the feed-forward wrench.
+  void resetFlange(const Eigen::Isometry3d& flange_pose);
+  /// Fixed transform from the flange frame to the tool tip (peg tip or wiper-pad bottom centre).
+  Eigen::Isometry3d flangeToToolTip() const;
+  Eigen::Isometry3d commandedFlangePose() const;
   Eigen::Isometry3d flangePose() const;
   Eigen::Isometry3d toolTipPose() const;  ///< peg tip or wiper centre
   Eigen::Matrix<double, 6, 1> flangeTwist() const;  ///< linear (m/s) then angular (rad/s), world frame
@@ -57,6 +74,9 @@ class World {
   Wrench sensorWrench() const;
 
   void addDisturbance(const Disturbance& d);
+  /// The true (noise-free, unfiltered, tared) wrench at the sensor, sensor frame: for tests and logs.
+  Wrench trueSensorWrench() const;
+  long long stepCount() const;
 
   GroundTruth groundTruth() const;
 

@@ -1,7 +1,10 @@
 #pragma once
-// CONTRACT DRAFT (foundation): the static description of a world, parsed from worlds/*.json.
-// The sim implementation fills in the fields; tasks use only what is named here and what sim adds.
+// The static description of a world, parsed from worlds/*.json (kind "world"). Plain data: a World is
+// built from it and never changes it. Every field has a key of the same name in the file; see
+// lib/sim/README.md for the format and worlds/peg_ring.json for an example.
 #include <Eigen/Geometry>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,12 +12,147 @@
 
 namespace sim {
 
-struct WorldSpec;  // defined by lib/sim
+enum class ContactModel { rigid, linear, hunt_crossley };
+enum class ToolType { peg, wiper };
+
+/// Surface and bulk properties of one material. A contact between materials a and b uses
+/// friction sqrt(mu_a mu_b), restitution max(e_a, e_b), and stiffnesses combined in series.
+struct MaterialSpec {
+  double friction = 0.5;
+  double restitution = 0.0;
+  double linear_stiffness_n_per_m = 4e5;    ///< `linear` model: F = k δ + c δ̇ per contact point
+  double linear_damping_n_s_per_m = 2e3;
+  double hc_stiffness_n_per_m_pow_n = 4e7;  ///< `hunt_crossley`: F = k δⁿ (1 + α δ̇) per contact point
+  double hc_damping_s_per_m = 0.5;          ///< α
+};
+
+struct SolverSpec {
+  int iterations = 20;
+  double erp = 0.2;  ///< `rigid` contacts and joints: fraction of position error corrected per step
+  double cfm = 0.0;
+  bool split_impulse = true;  ///< `rigid` only; compliant models need the penetration in the velocity solve
+};
+
+struct ContactSpec {
+  ContactModel model = ContactModel::linear;
+  double margin_m = 1e-4;          ///< Bullet collision margin on every shape (≤ 0.2 mm)
+  double hc_exponent = 1.5;        ///< n of the Hunt–Crossley law
+  double hc_min_penetration_m = 1e-6;  ///< δ floor for the linearised HC stiffness k δⁿ⁻¹
+};
+
+struct TableSpec {
+  Eigen::Vector3d size_m{1.0, 1.0, 0.05};
+  Eigen::Vector2d center_m{0.5, 0.0};
+  double top_z_m = 0.0;  ///< the table's top face; world z = 0 by default
+  std::string material = "wood";
+};
+
+/// A ring of `pieces` convex annular sectors around a hole, standing on `feet` thin pads.
+struct RingSpec {
+  double inner_diameter_m = 0.040;
+  double outer_diameter_m = 0.070;
+  double height_m = 0.020;
+  double chamfer_m = 0.0;          ///< 45° chamfer on the hole's top edge
+  int pieces = 48;
+  int feet = 8;                    ///< pads under the sectors carrying the table contact (see README)
+  double foot_height_m = 0.0005;
+  double mass_kg = 0.3;
+  std::string material = "steel";
+  Eigen::Vector2d position_m{0.5, 0.0};  ///< nominal centre on the table (what the cell layout says)
+  double yaw_rad = 0.0;
+  double position_jitter_m = 0.0;  ///< true centre = nominal + U(-j, j)² from the seed
+  double insertion_depth_m = 0.003;  ///< ground truth: inserted when the tip is this far below the top
+};
+
+struct ToolSpec {
+  ToolType type = ToolType::peg;
+  double diameter_m = 0.038;                      ///< peg
+  double length_m = 0.080;                        ///< peg
+  Eigen::Vector3d size_m{0.10, 0.04, 0.01};       ///< wiper pad (x, y, thickness)
+  double mass_kg = 0.2;
+  std::string material = "steel";
+};
+
+/// The flange frame is the tool-mount face: origin at its centre, tool hanging along −z.
+struct FlangeSpec {
+  double mass_kg = 1.0;
+  Eigen::Vector3d size_m{0.06, 0.06, 0.02};
+  Eigen::Vector3d start_position_m{0.5, 0.0, 0.20};  ///< flange-frame origin at t = 0
+};
+
+/// The 6-axis F/T sensor between flange and tool; its frame is the flange frame.
+struct SensorSpec {
+  double rate_hz = 1000.0;
+  double force_noise_std_n = 0.0;
+  double torque_noise_std_nm = 0.0;
+  Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
+  double lowpass_cutoff_hz = 0.0;  ///< first-order low-pass; 0 = off
+};
+
+/// Cartesian impedance of the flange towards its set point, per axis of the set-point frame.
+struct ImpedanceSpec {
+  Eigen::Vector3d stiffness_n_per_m{5000, 5000, 5000};
+  Eigen::Vector3d damping_n_s_per_m{150, 150, 150};
+  Eigen::Vector3d stiffness_nm_per_rad{200, 200, 200};
+  Eigen::Vector3d damping_nm_s_per_rad{4, 4, 4};
+  bool gravity_compensation = true;  ///< cancels the weight of flange and tool
+};
+
+/// Blow-up detection: exceeding any bound throws sim::PhysicsError.
+struct SafetySpec {
+  double max_speed_m_per_s = 5.0;
+  double max_penetration_m = 0.005;
+  double max_distance_m = 5.0;  ///< from the world origin
+};
+
+/// Small parts scattered on the table (tabletop worlds).
+struct PartsSpec {
+  int count = 24;
+  Eigen::Vector3d size_m{0.015, 0.015, 0.015};
+  double mass_kg = 0.01;
+  std::string material = "plastic";
+  Eigen::Vector2d region_min_m{0.35, -0.15};
+  Eigen::Vector2d region_max_m{0.65, 0.15};
+};
+
+/// How `harness probe` (sim::runProbe) descends: from `approach_height_m` above the ring top, at
+/// `descent_speed_m_per_s`, to a set point `press_depth_m` below the top, then holds for `settle_s`.
+struct ProbeSpec {
+  double approach_height_m = 0.005;
+  double descent_speed_m_per_s = 0.05;
+  double press_depth_m = 0.006;
+  double settle_s = 0.25;
+};
+
+struct WorldSpec {
+  std::string source;  ///< file the spec came from (for messages)
+  std::string name;
+  double dt_s = 0.001;
+  Eigen::Vector3d gravity_m_per_s2{0, 0, -9.81};
+  SolverSpec solver;
+  ContactSpec contact;
+  std::map<std::string, MaterialSpec> materials;
+  TableSpec table;
+  std::optional<RingSpec> ring;
+  std::optional<PartsSpec> parts;
+  ToolSpec tool;
+  FlangeSpec flange;
+  SensorSpec sensor;
+  ImpedanceSpec impedance;
+  SafetySpec safety;
+  ProbeSpec probe;
+};
 
 /// Reads and validates a world file; `overrides` are --set assignments relative to the world's root
 /// ("contact.model=hunt_crossley"). Throws common::InputError naming the file and key.
 WorldSpec loadWorldSpec(const std::string& path, const std::vector<std::string>& overrides = {});
 /// The same from an already parsed document; `source` names it in errors.
 WorldSpec parseWorldSpec(const common::Json& document, const std::string& source);
+
+/// The ring's pose as the robot's cell layout states it (no jitter): the top face centre of the
+/// hole, z up. The true pose (sim::GroundTruth::ring_pose) differs by the seeded jitter.
+Eigen::Isometry3d nominalRingPose(const WorldSpec& spec);
+
+const char* toString(ContactModel model);
 
 }  // namespace sim

@@ -1,0 +1,54 @@
+#include "contact_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim::detail {
+
+btScalar ContactLawSolver::solveGroup(btCollisionObject** bodies, int numBodies,
+                                      btPersistentManifold** manifolds, int numManifolds,
+                                      btTypedConstraint** constraints, int numConstraints,
+                                      const btContactSolverInfo& info, btIDebugDraw* debugDrawer,
+                                      btDispatcher* dispatcher) {
+  for (int m = 0; m < numManifolds; ++m) {
+    btPersistentManifold* manifold = manifolds[m];
+    const auto& a = materials_[static_cast<std::size_t>(manifold->getBody0()->getUserIndex())];
+    const auto& b = materials_[static_cast<std::size_t>(manifold->getBody1()->getUserIndex())];
+    for (int p = 0; p < manifold->getNumContacts(); ++p) applyLaw(manifold->getContactPoint(p), a, b);
+  }
+  return btSequentialImpulseConstraintSolver::solveGroup(bodies, numBodies, manifolds, numManifolds,
+                                                         constraints, numConstraints, info, debugDrawer,
+                                                         dispatcher);
+}
+
+void ContactLawSolver::applyLaw(btManifoldPoint& point, const MaterialSpec& a, const MaterialSpec& b) const {
+  point.m_combinedFriction = std::sqrt(a.friction * b.friction);
+  point.m_combinedRestitution = std::max(a.restitution, b.restitution);
+  switch (contact_.model) {
+    case ContactModel::rigid:
+      point.m_contactPointFlags &= ~BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+      return;
+    case ContactModel::linear: {
+      const double k1 = a.linear_stiffness_n_per_m, k2 = b.linear_stiffness_n_per_m;
+      const double c1 = a.linear_damping_n_s_per_m, c2 = b.linear_damping_n_s_per_m;
+      point.m_combinedContactStiffness1 = k1 * k2 / (k1 + k2);
+      point.m_combinedContactDamping1 = (c1 + c2) > 0 ? c1 * c2 / (c1 + c2) : 0.0;
+      break;
+    }
+    case ContactModel::hunt_crossley: {
+      const double n = contact_.hc_exponent;
+      const double k = std::pow(std::pow(a.hc_stiffness_n_per_m_pow_n, -1.0 / n) +
+                                    std::pow(b.hc_stiffness_n_per_m_pow_n, -1.0 / n),
+                                -n);
+      const double alpha = 0.5 * (a.hc_damping_s_per_m + b.hc_damping_s_per_m);
+      const double depth = std::max(-point.getDistance(), contact_.hc_min_penetration_m);
+      const double depth_pow_n = std::pow(depth, n);
+      point.m_combinedContactStiffness1 = k * depth_pow_n / depth;
+      point.m_combinedContactDamping1 = k * alpha * depth_pow_n;
+      break;
+    }
+  }
+  point.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+}
+
+}  // namespace sim::detail

@@ -1,0 +1,92 @@
+#include "shapes.hpp"
+
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <cmath>
+
+#include "bullet_convert.hpp"
+
+namespace sim::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// An annular sector between angles a0 and a1: flat inner face at distance r_in (so the hole is a
+// polygon whose flats touch the nominal circle), outer corners on r_out, optional 45° chamfer.
+std::vector<double> sectorPoints(const RingSpec& ring, double a0, double a1) {
+  const double half = 0.5 * (a1 - a0);
+  const double r_in = 0.5 * ring.inner_diameter_m / std::cos(half);
+  const double r_out = 0.5 * ring.outer_diameter_m;
+  const double c = ring.chamfer_m / std::cos(half);
+  std::vector<double> pts;
+  auto add = [&pts](double r, double a, double z) {
+    pts.push_back(r * std::cos(a));
+    pts.push_back(r * std::sin(a));
+    pts.push_back(z);
+  };
+  for (const double a : {a0, a1}) {
+    add(r_out, a, 0.0);
+    add(r_out, a, -ring.height_m);
+    add(r_in, a, -ring.height_m);
+    add(r_in, a, -ring.chamfer_m);
+    if (ring.chamfer_m > 0) add(r_in + c, a, 0.0);
+  }
+  return pts;
+}
+
+}  // namespace
+
+btBoxShape* makeBox(const Eigen::Vector3d& size_m, double margin_m, ShapeStore& store) {
+  // btBoxShape keeps its outer extents when the margin changes (the core shrinks instead).
+  auto* box = store.make<btBoxShape>(toBt(Eigen::Vector3d(0.5 * size_m)));
+  box->setMargin(margin_m);
+  return box;
+}
+
+RingShape makeRingShape(const RingSpec& ring, double margin_m, ShapeStore& store) {
+  auto* staging = store.make<btCompoundShape>(true, ring.pieces + ring.feet);
+  std::vector<btScalar> masses;
+  const double sector = 2.0 * kPi / ring.pieces;
+  for (int i = 0; i < ring.pieces; ++i) {
+    const auto pts = sectorPoints(ring, i * sector, (i + 1) * sector);
+    btConvexHullComputer hull;
+    hull.compute(pts.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(pts.size() / 3), margin_m, 0);
+    auto* piece = store.make<btConvexHullShape>();
+    for (int v = 0; v < hull.vertices.size(); ++v) piece->addPoint(hull.vertices[v], false);
+    piece->recalcLocalAabb();
+    piece->setMargin(margin_m);
+    piece->initializePolyhedralFeatures();
+    staging->addChildShape(btTransform::getIdentity(), piece);
+    masses.push_back(1.0);
+  }
+  // Feet: the table contact goes through a few pads instead of every sector, which keeps the
+  // ring–table manifolds (and solver rows) few; the sectors float foot_height_m above the table.
+  const double r_mid = 0.25 * (ring.inner_diameter_m + ring.outer_diameter_m);
+  const double wall = 0.5 * (ring.outer_diameter_m - ring.inner_diameter_m);
+  const double foot_width = std::min(0.8 * wall, 2.0 * r_mid * std::sin(kPi / ring.feet));
+  auto* foot = makeBox({0.8 * wall, foot_width, ring.foot_height_m}, margin_m, store);
+  for (int j = 0; j < ring.feet; ++j) {
+    const double a = (j + 0.5) * 2.0 * kPi / ring.feet;
+    btTransform t(btQuaternion(btVector3(0, 0, 1), a),
+                  btVector3(r_mid * std::cos(a), r_mid * std::sin(a), -ring.height_m - 0.5 * ring.foot_height_m));
+    staging->addChildShape(t, foot);
+    masses.push_back(0.1);
+  }
+  // Bullet wants the body frame at the centre of mass on principal axes: shift the children.
+  btScalar total = 0;
+  for (auto m : masses) total += m;
+  for (auto& m : masses) m *= ring.mass_kg / total;
+  RingShape out;
+  btVector3 inertia;
+  btTransform principal;
+  staging->calculatePrincipalAxisTransform(masses.data(), principal, inertia);
+  out.shape = store.make<btCompoundShape>(true, ring.pieces + ring.feet);
+  for (int i = 0; i < staging->getNumChildShapes(); ++i)
+    out.shape->addChildShape(principal.inverse() * staging->getChildTransform(i), staging->getChildShape(i));
+  out.shape->setMargin(margin_m);
+  out.ring_to_body = principal;
+  out.inertia = inertia;
+  return out;
+}
+
+}  // namespace sim::detail

@@ -1,0 +1,202 @@
+// One physics step of a World: control, Bullet, health check, sensor.
+#include <cmath>
+
+#include "bullet_convert.hpp"
+#include "impedance_law.hpp"
+#include "world_impl.hpp"
+
+namespace sim {
+namespace {
+
+using detail::toBt;
+using detail::toEigen;
+
+Eigen::Matrix3d worldInertia(const btRigidBody& body) {
+  return toEigen(body.getInvInertiaTensorWorld()).inverse();
+}
+
+bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+Eigen::Isometry3d World::Impl::flangePose() const {
+  return toEigen(flange->getWorldTransform() * flange_frame_in_body);
+}
+
+Eigen::Vector3d World::Impl::flangeOriginVelocity() const {
+  const btVector3 origin = (flange->getWorldTransform() * flange_frame_in_body).getOrigin();
+  return toEigen(flange->getVelocityInLocalPoint(origin - flange->getCenterOfMassPosition()));
+}
+
+void World::Impl::applyControl() {
+  const double dt = spec.dt_s;
+  const Eigen::Vector3d c_flange = toEigen(flange->getCenterOfMassPosition());
+  const Eigen::Vector3d c_tool = toEigen(tool->getCenterOfMassPosition());
+  const Eigen::Isometry3d pose = flangePose();
+  const Eigen::Vector3d origin = pose.translation();
+  const double m_f = spec.flange.mass_kg, m_t = spec.tool.mass_kg;
+  const Eigen::Vector3d r_tool = c_tool - c_flange;
+  const Eigen::Matrix3d inertia_flange = worldInertia(*flange);
+  const Eigen::Matrix3d inertia_all =
+      inertia_flange + worldInertia(*tool) +
+      m_t * (r_tool.squaredNorm() * Eigen::Matrix3d::Identity() - r_tool * r_tool.transpose());
+
+  const detail::FlangeState state{pose, flangeOriginVelocity(), toEigen(flange->getAngularVelocity()), m_f + m_t,
+                                  inertia_all};
+  const detail::Impulse impedance = detail::impedanceImpulse(spec.impedance, target, state, dt);
+
+  // Everything else as a wrench about the flange's centre of mass.
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  auto addAtPoint = [&](const Eigen::Vector3d& f, const Eigen::Vector3d& t, const Eigen::Vector3d& point) {
+    force += f;
+    torque += t + (point - c_flange).cross(f);
+  };
+  if (spec.impedance.gravity_compensation) {
+    addAtPoint(-m_f * spec.gravity_m_per_s2, Eigen::Vector3d::Zero(), c_flange);
+    addAtPoint(-m_t * spec.gravity_m_per_s2, Eigen::Vector3d::Zero(), c_tool);
+  }
+  addAtPoint(feedforward.head<3>(), feedforward.tail<3>(), origin);
+  for (auto& active : disturbances) {
+    const Disturbance& d = active.d;
+    if (time_s + 1e-12 < d.start_s || time_s >= d.start_s + d.duration_s) continue;
+    if (d.kind == Disturbance::Kind::force) {
+      addAtPoint(d.force_n, d.torque_nm, origin);
+      continue;
+    }
+    if (!active.grab_point) active.grab_point = origin;
+    const double ramp = d.duration_s > 0 ? std::min(1.0, (time_s - d.start_s) / d.duration_s) : 1.0;
+    const double damping = 2.0 * std::sqrt(d.drag_stiffness_n_per_m * (m_f + m_t));
+    const Eigen::Vector3d hand = *active.grab_point + ramp * d.displacement_m;
+    addAtPoint(d.drag_stiffness_n_per_m * (hand - origin) - damping * state.velocity_m_per_s, d.torque_nm, origin);
+  }
+
+  // Applied as a velocity change of the flange: a torque given to Bullet through applyTorque is lost
+  // in its friction setup (DESIGN.md), a velocity change is not. The joint passes it on to the tool.
+  const Eigen::Vector3d lin_impulse = impedance.linear_n_s + dt * force;
+  const Eigen::Vector3d ang_impulse =
+      impedance.angular_nm_s + (origin - c_flange).cross(impedance.linear_n_s) + dt * torque;
+  flange->setLinearVelocity(flange->getLinearVelocity() + toBt(Eigen::Vector3d(lin_impulse / m_f)));
+  flange->setAngularVelocity(flange->getAngularVelocity() +
+                             toBt(Eigen::Vector3d(inertia_flange.inverse() * ang_impulse)));
+}
+
+Wrench World::Impl::trueSensorWrench() const {
+  // Joint feedback: the wrench the tool exerts on the flange, world frame, torque about the flange
+  // COM. Moved to the sensor origin, tared for the tool's weight, rotated into the sensor frame.
+  const Eigen::Isometry3d sensor_pose = flangePose();
+  const Eigen::Vector3d p = sensor_pose.translation();
+  const Eigen::Vector3d c_flange = toEigen(flange->getCenterOfMassPosition());
+  const Eigen::Vector3d c_tool = toEigen(tool->getCenterOfMassPosition());
+  const Eigen::Vector3d f = toEigen(feedback.m_appliedForceBodyA);
+  const Eigen::Vector3d t = toEigen(feedback.m_appliedTorqueBodyA) + (c_flange - p).cross(f);
+  const Eigen::Vector3d weight = spec.tool.mass_kg * spec.gravity_m_per_s2;
+  const Eigen::Matrix3d rt = sensor_pose.linear().transpose();
+  Wrench w;
+  w.head<3>() = rt * (f - weight);
+  w.tail<3>() = rt * (t - (c_tool - p).cross(weight));
+  return w;
+}
+
+void World::Impl::checkHealth() {
+  for (const auto& body : bodies) {
+    if (body->getInvMass() == 0) continue;
+    const btVector3& x = body->getCenterOfMassPosition();
+    if (!finite(x) || !finite(body->getLinearVelocity()) || !finite(body->getAngularVelocity()))
+      throw PhysicsError(time_s, "a body's state is not finite");
+    if (body->getLinearVelocity().length() > spec.safety.max_speed_m_per_s)
+      throw PhysicsError(time_s, "a body moves at " + std::to_string(body->getLinearVelocity().length()) +
+                                     " m/s (safety.max_speed_m_per_s)");
+    if (x.length() > spec.safety.max_distance_m)
+      throw PhysicsError(time_s, "a body flew off (safety.max_distance_m)");
+  }
+  max_penetration_m = 0;
+  tool_in_contact = false;
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const bool touches_tool = manifold->getBody0() == tool || manifold->getBody1() == tool;
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      const btManifoldPoint& point = manifold->getContactPoint(i);
+      max_penetration_m = std::max(max_penetration_m, -point.getDistance());
+      if (touches_tool && point.getAppliedImpulse() > 0) tool_in_contact = true;
+    }
+  }
+  if (max_penetration_m > spec.safety.max_penetration_m)
+    throw PhysicsError(time_s, "penetration of " + std::to_string(max_penetration_m * 1e3) +
+                                   " mm (safety.max_penetration_m)");
+}
+
+World::World(const WorldSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>(spec, seed)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::step() {
+  Impl& s = *impl_;
+  s.applyControl();
+  s.feedback = btJointFeedback();  // Bullet accumulates into it
+  s.world->stepSimulation(s.spec.dt_s, 0, s.spec.dt_s);
+  ++s.steps;
+  s.time_s = static_cast<double>(s.steps) * s.spec.dt_s;
+  s.checkHealth();
+  s.true_wrench = s.trueSensorWrench();
+  s.sensor.offer(s.time_s, s.true_wrench);
+}
+
+double World::time_s() const { return impl_->time_s; }
+long long World::stepCount() const { return impl_->steps; }
+const WorldSpec& World::spec() const { return impl_->spec; }
+void World::commandFlangePose(const Eigen::Isometry3d& target) { impl_->target = target; }
+void World::commandFeedforward(const Wrench& wrench_world) { impl_->feedforward = wrench_world; }
+Eigen::Isometry3d World::commandedFlangePose() const { return impl_->target; }
+Eigen::Isometry3d World::flangePose() const { return impl_->flangePose(); }
+Eigen::Isometry3d World::flangeToToolTip() const { return impl_->flange_to_tip; }
+
+Eigen::Isometry3d World::toolTipPose() const {
+  return toEigen(impl_->tool->getWorldTransform() * impl_->flange_frame_in_tool) * impl_->flange_to_tip;
+}
+
+Eigen::Matrix<double, 6, 1> World::flangeTwist() const {
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << impl_->flangeOriginVelocity(), toEigen(impl_->flange->getAngularVelocity());
+  return twist;
+}
+
+Wrench World::sensorWrench() const { return impl_->sensor.reading(); }
+Wrench World::trueSensorWrench() const { return impl_->true_wrench; }
+void World::addDisturbance(const Disturbance& d) { impl_->disturbances.push_back({d, std::nullopt}); }
+
+void World::resetFlange(const Eigen::Isometry3d& flange_pose) {
+  Impl& s = *impl_;
+  const btTransform frame = toBt(flange_pose);
+  for (auto [body, in_body] : {std::pair{s.flange, s.flange_frame_in_body}, std::pair{s.tool, s.flange_frame_in_tool}}) {
+    const btTransform pose = frame * in_body.inverse();
+    body->setWorldTransform(pose);
+    body->setInterpolationWorldTransform(pose);
+    body->setLinearVelocity(btVector3(0, 0, 0));
+    body->setAngularVelocity(btVector3(0, 0, 0));
+    body->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+    body->setInterpolationAngularVelocity(btVector3(0, 0, 0));
+    body->clearForces();
+  }
+  s.target = flange_pose;
+  s.feedforward.setZero();
+}
+
+GroundTruth World::groundTruth() const {
+  const Impl& s = *impl_;
+  GroundTruth truth;
+  truth.tool_in_contact = s.tool_in_contact;
+  truth.max_penetration_m = s.max_penetration_m;
+  for (const btRigidBody* part : s.parts) truth.part_positions.push_back(toEigen(part->getCenterOfMassPosition()));
+  if (s.ring) {
+    truth.ring_pose = toEigen(s.ring->getWorldTransform() * s.ring_to_body.inverse());
+    const Eigen::Vector3d tip_in_ring = truth.ring_pose.inverse() * toolTipPose().translation();
+    truth.peg_insertion_depth_m = -tip_in_ring.z();
+    truth.peg_inserted = s.spec.tool.type == ToolType::peg &&
+                         truth.peg_insertion_depth_m >= s.spec.ring->insertion_depth_m &&
+                         tip_in_ring.head<2>().norm() < 0.5 * s.spec.ring->inner_diameter_m;
+  }
+  return truth;
+}
+
+}  // namespace sim

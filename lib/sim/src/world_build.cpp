@@ -1,0 +1,166 @@
+// Building the Bullet scene of a World from its spec.
+#include <algorithm>
+
+#include "bullet_convert.hpp"
+#include "world_impl.hpp"
+
+namespace sim {
+namespace {
+
+// Independent random streams per purpose, so that adding a noise source never moves the scene.
+std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::vector<MaterialSpec> materialTable(const WorldSpec& spec, std::vector<std::string>& names) {
+  std::vector<MaterialSpec> table;
+  for (const auto& [name, material] : spec.materials) {
+    names.push_back(name);
+    table.push_back(material);
+  }
+  return table;
+}
+
+}  // namespace
+
+World::Impl::Impl(const WorldSpec& spec_in, std::uint64_t seed_in)
+    : spec(spec_in), seed(seed_in), sensor(spec_in.sensor, streamSeed(seed_in, 1)) {
+  build();
+}
+
+World::Impl::~Impl() {
+  if (world) {
+    if (sensor_joint) world->removeConstraint(sensor_joint.get());
+    for (auto& body : bodies) world->removeRigidBody(body.get());
+  }
+}
+
+btRigidBody* World::Impl::addBody(btCollisionShape* shape, double mass_kg, const btTransform& pose,
+                                  const std::string& material, const btVector3* inertia) {
+  btVector3 local_inertia(0, 0, 0);
+  if (inertia) {
+    local_inertia = *inertia;
+  } else if (mass_kg > 0) {
+    shape->calculateLocalInertia(mass_kg, local_inertia);
+  }
+  btRigidBody::btRigidBodyConstructionInfo info(mass_kg, nullptr, shape, local_inertia);
+  info.m_startWorldTransform = pose;
+  auto body = std::make_unique<btRigidBody>(info);
+  const auto it = std::find(material_names.begin(), material_names.end(), material);
+  body->setUserIndex(static_cast<int>(it - material_names.begin()));
+  const auto& m = spec.materials.at(material);
+  body->setFriction(m.friction);
+  body->setRestitution(m.restitution);
+  btRigidBody* raw = body.get();
+  world->addRigidBody(raw);
+  bodies.push_back(std::move(body));
+  return raw;
+}
+
+void World::Impl::build() {
+  config = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+  broadphase = std::make_unique<btDbvtBroadphase>();
+  solver = std::make_unique<detail::ContactLawSolver>(spec.contact, materialTable(spec, material_names));
+  world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(), config.get());
+  world->setGravity(detail::toBt(spec.gravity_m_per_s2));
+  auto& info = world->getSolverInfo();
+  info.m_numIterations = spec.solver.iterations;
+  info.m_erp = spec.solver.erp;
+  info.m_erp2 = spec.solver.erp;
+  info.m_globalCfm = spec.solver.cfm;
+  // A compliant contact's spring acts through its position error; split impulse would move that
+  // error out of the velocity solve and make the contact rigid again.
+  info.m_splitImpulse = spec.contact.model == ContactModel::rigid && spec.solver.split_impulse;
+  info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+
+  const double margin = spec.contact.margin_m;
+  const auto& t = spec.table;
+  auto* table_shape = detail::makeBox(t.size_m, margin, shapes);
+  const Eigen::Vector3d table_centre(t.center_m.x(), t.center_m.y(), t.top_z_m - 0.5 * t.size_m.z());
+  table = addBody(table_shape, 0.0, btTransform(btQuaternion::getIdentity(), detail::toBt(table_centre)),
+                  t.material);
+
+  std::mt19937_64 scene_rng(streamSeed(seed, 0));
+  if (spec.ring) buildRing(scene_rng);
+  if (spec.parts) buildParts(scene_rng);
+  buildFlangeAndTool();
+}
+
+void World::Impl::buildRing(std::mt19937_64& rng) {
+  const RingSpec& r = *spec.ring;
+  const auto ring_shape = detail::makeRingShape(r, spec.contact.margin_m, shapes);
+  Eigen::Isometry3d pose = nominalRingPose(spec);
+  if (r.position_jitter_m > 0) {
+    std::uniform_real_distribution<double> jitter(-r.position_jitter_m, r.position_jitter_m);
+    const double dx = jitter(rng), dy = jitter(rng);
+    pose.translation() += Eigen::Vector3d(dx, dy, 0);
+  }
+  ring_to_body = ring_shape.ring_to_body;
+  ring = addBody(ring_shape.shape, r.mass_kg, detail::toBt(pose) * ring_to_body, r.material, &ring_shape.inertia);
+}
+
+void World::Impl::buildParts(std::mt19937_64& rng) {
+  const PartsSpec& p = *spec.parts;
+  auto* shape = detail::makeBox(p.size_m, spec.contact.margin_m, shapes);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double clearance = p.size_m.head<2>().norm();  // no overlap whatever the yaws
+  std::vector<Eigen::Vector2d> placed;
+  for (int i = 0; i < p.count; ++i) {
+    Eigen::Vector2d xy;
+    bool free = false;
+    // Rejection sampling with a bounded number of draws; a crowded region stacks the last parts.
+    for (int attempt = 0; attempt < 100 && !free; ++attempt) {
+      xy << p.region_min_m.x() + unit(rng) * (p.region_max_m.x() - p.region_min_m.x()),
+          p.region_min_m.y() + unit(rng) * (p.region_max_m.y() - p.region_min_m.y());
+      free = std::none_of(placed.begin(), placed.end(),
+                          [&](const Eigen::Vector2d& q) { return (q - xy).norm() < clearance; });
+    }
+    int below = 0;
+    for (const auto& q : placed) below += (q - xy).norm() < clearance ? 1 : 0;
+    const double yaw = unit(rng) * 2.0 * 3.14159265358979323846;
+    const btTransform pose(btQuaternion(btVector3(0, 0, 1), yaw),
+                           btVector3(xy.x(), xy.y(), spec.table.top_z_m + (below + 0.5) * p.size_m.z()));
+    placed.push_back(xy);
+    parts.push_back(addBody(shape, p.mass_kg, pose, p.material));
+  }
+}
+
+void World::Impl::buildFlangeAndTool() {
+  const FlangeSpec& f = spec.flange;
+  const ToolSpec& tool_spec = spec.tool;
+  const double margin = spec.contact.margin_m;
+  auto* flange_shape = detail::makeBox(f.size_m, margin, shapes);
+  flange_frame_in_body = btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.5 * f.size_m.z()));
+  const btTransform flange_frame(btQuaternion::getIdentity(), detail::toBt(f.start_position_m));
+  flange = addBody(flange_shape, f.mass_kg, flange_frame * flange_frame_in_body.inverse(), tool_spec.material);
+
+  btCollisionShape* tool_shape = nullptr;
+  double tool_height = 0;
+  if (tool_spec.type == ToolType::peg) {
+    const double radius = 0.5 * tool_spec.diameter_m;
+    auto* cylinder = shapes.make<btCylinderShapeZ>(btVector3(radius, radius, 0.5 * tool_spec.length_m));
+    cylinder->setMargin(margin);  // the cylinder keeps its outer size; its core shrinks
+    tool_shape = cylinder;
+    tool_height = tool_spec.length_m;
+  } else {
+    tool_shape = detail::makeBox(tool_spec.size_m, margin, shapes);
+    tool_height = tool_spec.size_m.z();
+  }
+  flange_frame_in_tool = btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.5 * tool_height));
+  flange_to_tip = detail::translation(0, 0, -tool_height);
+  tool = addBody(tool_shape, tool_spec.mass_kg, flange_frame * flange_frame_in_tool.inverse(), tool_spec.material);
+
+  for (btRigidBody* b : {flange, tool}) b->setActivationState(DISABLE_DEACTIVATION);
+  auto joint = std::make_unique<btFixedConstraint>(*flange, *tool, flange_frame_in_body, flange_frame_in_tool);
+  joint->setJointFeedback(&feedback);
+  joint->enableFeedback(true);
+  world->addConstraint(joint.get(), true);
+  sensor_joint = std::move(joint);
+  target = detail::toEigen(flange_frame);
+}
+
+}  // namespace sim

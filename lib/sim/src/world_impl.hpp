@@ -1,0 +1,78 @@
+#pragma once
+// The live state behind sim::World: Bullet objects plus controller, sensor and disturbance state.
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "contact_law.hpp"
+#include "ft_sensor_model.hpp"
+#include "shapes.hpp"
+#include "sim/world.hpp"
+
+namespace sim {
+
+struct World::Impl {
+  Impl(const WorldSpec& spec, std::uint64_t seed);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  void build();
+  void buildRing(std::mt19937_64& rng);
+  void buildParts(std::mt19937_64& rng);
+  void buildFlangeAndTool();
+  btRigidBody* addBody(btCollisionShape* shape, double mass_kg, const btTransform& pose,
+                       const std::string& material, const btVector3* inertia = nullptr);
+
+  void applyControl();
+  void updateSensor();
+  void checkHealth();
+  Eigen::Isometry3d flangePose() const;
+  Eigen::Vector3d flangeOriginVelocity() const;
+  Wrench trueSensorWrench() const;
+
+  WorldSpec spec;
+  std::uint64_t seed;
+  double time_s = 0;
+  long long steps = 0;
+
+  // Declaration order is destruction order reversed: the dynamics world goes first, while the
+  // bodies, broadphase and dispatcher it refers to are still alive.
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<detail::ContactLawSolver> solver;
+  detail::ShapeStore shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::unique_ptr<btTypedConstraint> sensor_joint;
+  btJointFeedback feedback;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  std::vector<std::string> material_names;
+
+  btRigidBody* table = nullptr;
+  btRigidBody* ring = nullptr;
+  btTransform ring_to_body;
+  btRigidBody* flange = nullptr;
+  btRigidBody* tool = nullptr;
+  std::vector<btRigidBody*> parts;
+  btTransform flange_frame_in_body;  ///< flange frame (mount face) in the flange body frame
+  btTransform flange_frame_in_tool;  ///< the same point in the tool body frame
+  Eigen::Isometry3d flange_to_tip = Eigen::Isometry3d::Identity();
+
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  Wrench feedforward = Wrench::Zero();
+  struct ActiveDisturbance {
+    Disturbance d;
+    std::optional<Eigen::Vector3d> grab_point;  ///< drag: flange position when grabbed
+  };
+  std::vector<ActiveDisturbance> disturbances;
+  detail::FtSensorModel sensor;
+  Wrench true_wrench = Wrench::Zero();
+  double max_penetration_m = 0;
+  bool tool_in_contact = false;
+};
+
+}  // namespace sim

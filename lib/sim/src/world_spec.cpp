@@ -1,0 +1,229 @@
+#include "sim/world_spec.hpp"
+
+#include <cmath>
+
+namespace sim {
+namespace {
+
+using common::JsonReader;
+
+Eigen::Vector3d vec3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
+  return r.vector(key, 3, fallback);
+}
+Eigen::Vector2d vec2(const JsonReader& r, const std::string& key, const Eigen::Vector2d& fallback) {
+  return r.vector(key, 2, fallback);
+}
+Eigen::Vector3d positive3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d v = vec3(r, key, fallback);
+  if ((v.array() <= 0).any()) throw r.error(key, "every component must be > 0");
+  return v;
+}
+Eigen::Vector3d nonNegative3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d v = vec3(r, key, fallback);
+  if ((v.array() < 0).any()) throw r.error(key, "every component must be >= 0");
+  return v;
+}
+
+MaterialSpec parseMaterial(const JsonReader& r) {
+  MaterialSpec m;
+  m.friction = r.inRange("friction", 0.0, 10.0, m.friction);
+  m.restitution = r.inRange("restitution", 0.0, 1.0, m.restitution);
+  m.linear_stiffness_n_per_m = r.positive("linear_stiffness_n_per_m", m.linear_stiffness_n_per_m);
+  m.linear_damping_n_s_per_m = r.nonNegative("linear_damping_n_s_per_m", m.linear_damping_n_s_per_m);
+  m.hc_stiffness_n_per_m_pow_n = r.positive("hc_stiffness_n_per_m_pow_n", m.hc_stiffness_n_per_m_pow_n);
+  m.hc_damping_s_per_m = r.nonNegative("hc_damping_s_per_m", m.hc_damping_s_per_m);
+  r.finish();
+  return m;
+}
+
+RingSpec parseRing(const JsonReader& r) {
+  RingSpec s;
+  s.inner_diameter_m = r.positive("inner_diameter_m");
+  s.outer_diameter_m = r.positive("outer_diameter_m", s.outer_diameter_m);
+  if (s.outer_diameter_m <= s.inner_diameter_m)
+    throw r.error("outer_diameter_m", "must be larger than inner_diameter_m");
+  s.height_m = r.positive("height_m", s.height_m);
+  const double wall_m = 0.5 * (s.outer_diameter_m - s.inner_diameter_m);
+  s.chamfer_m = r.inRange("chamfer_m", 0.0, std::min(wall_m, s.height_m) * 0.9, s.chamfer_m);
+  s.pieces = static_cast<int>(r.integerInRange("pieces", 32, 512, s.pieces));
+  s.feet = static_cast<int>(r.integerInRange("feet", 3, 64, s.feet));
+  s.foot_height_m = r.inRange("foot_height_m", 1e-4, 0.01, s.foot_height_m);
+  s.mass_kg = r.positive("mass_kg", s.mass_kg);
+  s.material = r.string("material", s.material);
+  s.position_m = vec2(r, "position_m", s.position_m);
+  s.yaw_rad = r.number("yaw_rad", s.yaw_rad);
+  s.position_jitter_m = r.inRange("position_jitter_m", 0.0, 0.1, s.position_jitter_m);
+  s.insertion_depth_m = r.inRange("insertion_depth_m", 0.0, s.height_m, s.insertion_depth_m);
+  r.finish();
+  return s;
+}
+
+ToolSpec parseTool(const JsonReader& r) {
+  ToolSpec t;
+  t.type = r.oneOf("type", {"peg", "wiper"}) == "peg" ? ToolType::peg : ToolType::wiper;
+  if (t.type == ToolType::peg) {
+    t.diameter_m = r.positive("diameter_m", t.diameter_m);
+    t.length_m = r.positive("length_m", t.length_m);
+  } else {
+    t.size_m = positive3(r, "size_m", t.size_m);
+  }
+  t.mass_kg = r.positive("mass_kg", t.mass_kg);
+  t.material = r.string("material", t.material);
+  r.finish();
+  return t;
+}
+
+PartsSpec parseParts(const JsonReader& r) {
+  PartsSpec p;
+  p.count = static_cast<int>(r.integerInRange("count", 0, 1000, p.count));
+  p.size_m = positive3(r, "size_m", p.size_m);
+  p.mass_kg = r.positive("mass_kg", p.mass_kg);
+  p.material = r.string("material", p.material);
+  p.region_min_m = vec2(r, "region_min_m", p.region_min_m);
+  p.region_max_m = vec2(r, "region_max_m", p.region_max_m);
+  if ((p.region_max_m.array() <= p.region_min_m.array()).any())
+    throw r.error("region_max_m", "must exceed region_min_m in x and y");
+  r.finish();
+  return p;
+}
+
+void parseSections(const JsonReader& root, WorldSpec& w) {
+  if (root.has("solver")) {
+    const auto r = root.object("solver");
+    w.solver.iterations = static_cast<int>(r.integerInRange("iterations", 1, 1000, w.solver.iterations));
+    w.solver.erp = r.inRange("erp", 0.0, 1.0, w.solver.erp);
+    w.solver.cfm = r.nonNegative("cfm", w.solver.cfm);
+    w.solver.split_impulse = r.boolean("split_impulse", w.solver.split_impulse);
+    r.finish();
+  }
+  if (root.has("contact")) {
+    const auto r = root.object("contact");
+    const std::string model = r.oneOf("model", {"rigid", "linear", "hunt_crossley"}, "linear");
+    w.contact.model = model == "rigid" ? ContactModel::rigid
+                      : model == "linear" ? ContactModel::linear : ContactModel::hunt_crossley;
+    w.contact.margin_m = r.inRange("margin_m", 1e-6, 2e-4, w.contact.margin_m);
+    w.contact.hc_exponent = r.inRange("hc_exponent", 1.0, 3.0, w.contact.hc_exponent);
+    w.contact.hc_min_penetration_m = r.inRange("hc_min_penetration_m", 1e-9, 1e-3, w.contact.hc_min_penetration_m);
+    r.finish();
+  }
+  if (root.has("sensor")) {
+    const auto r = root.object("sensor");
+    w.sensor.rate_hz = r.positive("rate_hz", w.sensor.rate_hz);
+    w.sensor.force_noise_std_n = r.nonNegative("force_noise_std_n", w.sensor.force_noise_std_n);
+    w.sensor.torque_noise_std_nm = r.nonNegative("torque_noise_std_nm", w.sensor.torque_noise_std_nm);
+    w.sensor.bias = r.vector("bias", 6, w.sensor.bias);
+    w.sensor.lowpass_cutoff_hz = r.nonNegative("lowpass_cutoff_hz", w.sensor.lowpass_cutoff_hz);
+    r.finish();
+  }
+  if (root.has("impedance")) {
+    const auto r = root.object("impedance");
+    auto& i = w.impedance;
+    i.stiffness_n_per_m = nonNegative3(r, "stiffness_n_per_m", i.stiffness_n_per_m);
+    i.damping_n_s_per_m = nonNegative3(r, "damping_n_s_per_m", i.damping_n_s_per_m);
+    i.stiffness_nm_per_rad = nonNegative3(r, "stiffness_nm_per_rad", i.stiffness_nm_per_rad);
+    i.damping_nm_s_per_rad = nonNegative3(r, "damping_nm_s_per_rad", i.damping_nm_s_per_rad);
+    i.gravity_compensation = r.boolean("gravity_compensation", i.gravity_compensation);
+    r.finish();
+  }
+  if (root.has("safety")) {
+    const auto r = root.object("safety");
+    w.safety.max_speed_m_per_s = r.positive("max_speed_m_per_s", w.safety.max_speed_m_per_s);
+    w.safety.max_penetration_m = r.positive("max_penetration_m", w.safety.max_penetration_m);
+    w.safety.max_distance_m = r.positive("max_distance_m", w.safety.max_distance_m);
+    r.finish();
+  }
+  if (root.has("probe")) {
+    const auto r = root.object("probe");
+    auto& p = w.probe;
+    p.approach_height_m = r.inRange("approach_height_m", 0.0, 0.5, p.approach_height_m);
+    p.descent_speed_m_per_s = r.positive("descent_speed_m_per_s", p.descent_speed_m_per_s);
+    p.press_depth_m = r.inRange("press_depth_m", 0.0, 0.1, p.press_depth_m);
+    p.settle_s = r.inRange("settle_s", 0.0, 60.0, p.settle_s);
+    r.finish();
+  }
+}
+
+void checkMaterial(const JsonReader& root, const WorldSpec& w, const std::string& section,
+                   const std::string& name) {
+  if (!w.materials.count(name))
+    throw common::InputError({root.file(), 0, 0, section + ".material"},
+                             "unknown material '" + name + "' (not in 'materials')");
+}
+
+}  // namespace
+
+const char* toString(ContactModel model) {
+  switch (model) {
+    case ContactModel::rigid: return "rigid";
+    case ContactModel::linear: return "linear";
+    case ContactModel::hunt_crossley: return "hunt_crossley";
+  }
+  return "?";
+}
+
+WorldSpec parseWorldSpec(const common::Json& document, const std::string& source) {
+  if (!document.is_object()) throw common::InputError({source, 0, 0, ""}, "expected a JSON object");
+  const JsonReader root(document, source);
+  if (root.string("kind") != "world")
+    throw root.error("kind", "expected 'world', found '" + root.string("kind") + "'");
+  WorldSpec w;
+  w.source = source;
+  w.name = root.string("name", "world");
+  w.dt_s = root.inRange("dt_s", 1e-5, 0.01, w.dt_s);
+  w.gravity_m_per_s2 = vec3(root, "gravity_m_per_s2", w.gravity_m_per_s2);
+  parseSections(root, w);
+
+  const auto materials = root.object("materials");
+  for (const auto& item : root.raw("materials").items()) {
+    w.materials[item.key()] = parseMaterial(materials.object(item.key()));
+  }
+  materials.finish();
+
+  if (root.has("table")) {
+    const auto r = root.object("table");
+    w.table.size_m = positive3(r, "size_m", w.table.size_m);
+    w.table.center_m = vec2(r, "center_m", w.table.center_m);
+    w.table.top_z_m = r.number("top_z_m", w.table.top_z_m);
+    w.table.material = r.string("material", w.table.material);
+    r.finish();
+  }
+  checkMaterial(root, w, "table", w.table.material);
+  if (root.has("ring")) {
+    w.ring = parseRing(root.object("ring"));
+    checkMaterial(root, w, "ring", w.ring->material);
+  }
+  if (root.has("parts")) {
+    w.parts = parseParts(root.object("parts"));
+    checkMaterial(root, w, "parts", w.parts->material);
+  }
+  w.tool = parseTool(root.object("tool"));
+  checkMaterial(root, w, "tool", w.tool.material);
+  if (w.ring && w.tool.type == ToolType::peg && w.tool.diameter_m >= w.ring->inner_diameter_m)
+    throw common::InputError({source, 0, 0, "tool.diameter_m"}, "the peg must be thinner than the ring's hole");
+  if (root.has("flange")) {
+    const auto r = root.object("flange");
+    w.flange.mass_kg = r.positive("mass_kg", w.flange.mass_kg);
+    w.flange.size_m = positive3(r, "size_m", w.flange.size_m);
+    w.flange.start_position_m = vec3(r, "start_position_m", w.flange.start_position_m);
+    r.finish();
+  }
+  root.finish();
+  return w;
+}
+
+WorldSpec loadWorldSpec(const std::string& path, const std::vector<std::string>& overrides) {
+  common::Json document = common::readJsonFile(path);
+  for (const auto& assignment : overrides) common::applyOverride(document, assignment);
+  return parseWorldSpec(document, path);
+}
+
+Eigen::Isometry3d nominalRingPose(const WorldSpec& spec) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (!spec.ring) return pose;
+  pose.translation() << spec.ring->position_m.x(), spec.ring->position_m.y(),
+      spec.table.top_z_m + spec.ring->foot_height_m + spec.ring->height_m;
+  pose.linear() = Eigen::AngleAxisd(spec.ring->yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
+}  // namespace sim
