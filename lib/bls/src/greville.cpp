@@ -35,6 +35,14 @@ bool GrevilleState::appendRow(const Eigen::Ref<const Eigen::VectorXd>& a,
   d_.noalias() = Ap.transpose() * a;  // d^T = a A+            (eq. 17)
   c_ = a;
   c_.noalias() -= At * d_;            // c = a - d^T A         (eq. 18)
+  if (c_.squaredNorm() < 0.25 * a.squaredNorm() && rows_ > 0) {
+    // Heavy cancellation leaves c with rounding components inside the row space of A, which the c+ branch
+    // would amplify by 1/|c|. One re-projection ("twice is enough", as in Gram-Schmidt) removes them; in
+    // exact arithmetic it changes nothing (c A+ = 0).
+    e_.noalias() = Ap.transpose() * c_;
+    d_ += e_;
+    c_.noalias() -= At * e_;
+  }
   const double c_norm2 = c_.squaredNorm();
   const bool new_direction = c_norm2 > tol * tol * a.squaredNorm();
   if (new_direction) {
@@ -60,8 +68,13 @@ bool GrevilleState::appendColumn(const Eigen::Ref<const Eigen::VectorXd>& h, con
     throw std::invalid_argument("GrevilleState::appendColumn: shape mismatch");
   const auto At = a_t_.leftCols(rows_);
   const auto Ap = pinv_.leftCols(rows_);
-  const Eigen::VectorXd d = Ap * h;            // d = A+ h
+  Eigen::VectorXd d = Ap * h;                  // d = A+ h
   Eigen::VectorXd c = h - At.transpose() * d;  // c = h - A d: the part of h outside the column space of A
+  if (c.squaredNorm() < 0.25 * h.squaredNorm() && k > 0) {  // re-project once, as in appendRow
+    const Eigen::VectorXd e = Ap * c;
+    d += e;
+    c.noalias() -= At.transpose() * e;
+  }
   const double c_norm2 = c.squaredNorm();
   const bool new_direction = c_norm2 > tol * tol * h.squaredNorm();
   Eigen::RowVectorXd b;                        // b^T (1 x N)

@@ -56,11 +56,16 @@ void RecursiveRidge::appendColumns(const Eigen::MatrixXd& A, const Eigen::Matrix
   if (A.cols() != k || H.rows() != A.rows() || Y.rows() != A.rows() || W.rows() != k || W.cols() != Y.cols())
     throw std::invalid_argument("RecursiveRidge::appendColumns: shape mismatch");
   if (m == 0) return;
-  const Eigen::MatrixXd AtH = A.transpose() * H;                        // k x m
-  const Eigen::MatrixXd G = p_.selfadjointView<Eigen::Lower>() * AtH;    // k x m
-  Eigen::MatrixXd Sh = H.transpose() * H - AtH.transpose() * G;         // Schur complement, m x m
+  const Eigen::MatrixXd G = p_.selfadjointView<Eigen::Lower>() * (A.transpose() * H);  // k x m: ridge fit of H on A
+  // The Schur complement H^T H + lambda I - H^T A G, written as a sum of positive semidefinite terms:
+  // with R = H - A G and A^T A G = A^T H - lambda G, H^T H - H^T A G = R^T R + lambda G^T G. The direct form
+  // cancels ~|H|^2 down to ~|R|^2 when new nodes are nearly in the span of the old (tanh at small shrink).
+  const Eigen::MatrixXd R = H - A * G;
+  Eigen::MatrixXd Sh(m, m);
+  Sh.setZero();
+  Sh.selfadjointView<Eigen::Lower>().rankUpdate(R.transpose());
+  Sh.selfadjointView<Eigen::Lower>().rankUpdate(G.transpose(), lambda);
   Sh.diagonal().array() += lambda;
-  Sh = 0.5 * (Sh + Sh.transpose()).eval();
   const Eigen::LLT<Eigen::MatrixXd> llt(Sh);
   if (llt.info() != Eigen::Success) throw std::runtime_error("RecursiveRidge: Schur complement not positive definite");
   const Eigen::MatrixXd Wh = llt.solve(H.transpose() * (Y - A * W));    // m x q

@@ -47,7 +47,7 @@ class GrevilleState {
   Eigen::MatrixXd a_t_;   ///< k x capacity; columns [0, rows_) are A^T
   Eigen::MatrixXd pinv_;  ///< k x capacity; columns [0, rows_) are A+
   Eigen::Index rows_ = 0;
-  Eigen::VectorXd d_, c_, b_;  ///< workspaces, sized once per shape
+  Eigen::VectorXd d_, c_, b_, e_;  ///< workspaces, sized once per shape
 };
 
 /// Moore-Penrose pseudo-inverse by complete orthogonal decomposition; pivots below tol * (largest) count as 0.

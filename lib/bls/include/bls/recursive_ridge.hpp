@@ -7,7 +7,7 @@
 //   W' = W + U S^-1 (Y_x - A_x W)
 // so that W' = (A'^T A' + lambda I)^-1 A'^T Y' exactly, whatever the chunking. O(k^2 r + k r^2) per block.
 // New columns H (new enhancement nodes, N x m over the stored samples) enter by the block inverse:
-//   G = P A^T H, S_h = H^T H + lambda I - H^T A G,
+//   G = P A^T H, S_h = H^T H + lambda I - H^T A G  (= R^T R + lambda G^T G + lambda I with R = H - A G),
 //   P' = [P + G S_h^-1 G^T, -G S_h^-1; -S_h^-1 G^T, S_h^-1],  W' = [W - G W_h; W_h], W_h = S_h^-1 H^T (Y - A W).
 #include <Eigen/Core>
 
