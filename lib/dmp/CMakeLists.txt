@@ -1,2 +1,7 @@
 # skill::dmp — dynamic movement primitives (paper eq. 1–13), fitting (LWR, Ceres), skill files.
 skill_add_library(NAME dmp DEPS skill::common Eigen3::Eigen PRIVATE_DEPS Ceres::ceres)
+
+# The documented generator of the synthetic demos in experiments/demos/ (run by scripts/make-demos).
+add_executable(dmp_make_demos tools/make_demos.cpp)
+target_link_libraries(dmp_make_demos PRIVATE skill::dmp)
+skill_set_warnings(dmp_make_demos)

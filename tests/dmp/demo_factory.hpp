@@ -39,3 +39,21 @@ inline Eigen::MatrixXd arcKnots() {
 }
 
 }  // namespace dmp_test
+
+#include "dmp/fit.hpp"
+
+namespace dmp_test {
+
+/// The arc demo fitted once per variant (ceres, 30 basis); shared by the rollout tests.
+inline const dmp::SkillSpec& arcSkill(dmp::Variant variant) {
+  static const auto fit = [](dmp::Variant v) {
+    dmp::FitOptions options;
+    options.variant = v;
+    return dmp::fitSkill({minJerkDemo(arcKnots(), 1.0, 300)}, options);
+  };
+  static const dmp::SkillSpec classic = fit(dmp::Variant::classic), rotation = fit(dmp::Variant::rotation),
+                              modified = fit(dmp::Variant::modified);
+  return variant == dmp::Variant::classic ? classic : variant == dmp::Variant::rotation ? rotation : modified;
+}
+
+}  // namespace dmp_test

@@ -11,6 +11,8 @@
 namespace dmp {
 namespace {
 
+constexpr double kCloseEndsFraction = 1e-3;
+
 common::InputError optionError(const std::string& key, const std::string& message) {
   return common::InputError({"", 0, 0, key}, message);
 }
@@ -91,7 +93,20 @@ SkillSpec fitSkill(const std::vector<Demo>& demos, const FitOptions& options) {
   checkOptions(options);
   checkDemos(demos);
   std::vector<PreparedDemo> prepared;
-  for (const Demo& demo : demos) prepared.push_back(prepareDemo(demo, options.smoothing));
+  std::vector<std::string> warnings;
+  for (const Demo& demo : demos) {
+    prepared.push_back(prepareDemo(demo, options.smoothing));
+    // A start and goal this close are smoothing residue, not a direction: make them equal so every
+    // rollout of the skill takes the documented start == goal fallback instead of a random rotation.
+    PreparedDemo& p = prepared.back();
+    const double extent = (p.position.colwise() - p.start).colwise().norm().maxCoeff();
+    const double gap = (p.goal - p.start).norm();
+    if (gap > 0 && gap < kCloseEndsFraction * extent) {
+      p.goal = p.start;
+      warnings.push_back(demo.source + ": start and goal " + std::to_string(gap) +
+                         " m apart (< 0.1 % of the path extent): treated as equal");
+    }
+  }
 
   SkillSpec spec;
   spec.variant = options.variant;
@@ -105,6 +120,7 @@ SkillSpec fitSkill(const std::vector<Demo>& demos, const FitOptions& options) {
   spec.demo_goal = prepared.front().goal;
   spec.weights = Eigen::MatrixXd::Zero(spec.dimension(), options.basis_count);
 
+  spec.fit.warnings = warnings;
   std::vector<Eigen::MatrixXd> transforms;
   for (const PreparedDemo& demo : prepared) {
     auto transform = forcingTransform(spec.variant, spec.demo_start, spec.demo_goal, demo.start, demo.goal);

@@ -1,0 +1,104 @@
+// Demo CSV parsing (errors name file, line and column) and the Savitzky-Golay smoothing/differentiation.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "common/input_error.hpp"
+#include "dmp/demo.hpp"
+#include "support/temp_dir.hpp"
+
+using Catch::Contains;
+
+namespace {
+
+std::string errorOf(const std::string& text) {
+  try {
+    dmp::parseDemoCsv(text, "demo.csv");
+  } catch (const common::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("demo CSV parses header columns and samples") {
+  test_support::TempDir dir;
+  const auto path = dir.write("d.csv", "t,x,y\n0,1,2\n0.5,1.5,2.5\r\n1,2,3\n\n");
+  const dmp::Demo demo = dmp::readDemoCsv(path);
+  CHECK(demo.columns == std::vector<std::string>{"x", "y"});
+  REQUIRE(demo.position.cols() == 3);
+  CHECK(demo.position(1, 2) == 3.0);
+  CHECK(demo.t_s(1) == 0.5);
+  const dmp::Demo again = dmp::parseDemoCsv(dmp::formatDemoCsv(demo), "x");
+  CHECK(again.position == demo.position);
+  CHECK(again.t_s == demo.t_s);
+}
+
+TEST_CASE("demo CSV errors name the file line and column") {
+  CHECK_THAT(errorOf("t,x\n0,1\n1,nan\n2,3\n"), Contains("demo.csv:3") && Contains("'x'") && Contains("finite"));
+  CHECK_THAT(errorOf("t,x\n0,1\n1,inf\n2,3\n"), Contains("demo.csv:3") && Contains("finite"));
+  CHECK_THAT(errorOf("t,x\n0,1\n1,2\n"), Contains("at least 3 samples"));
+  CHECK_THAT(errorOf("t,x\n0,1\n1,2\n1,3\n"), Contains("demo.csv:4") && Contains("strictly increasing"));
+  CHECK_THAT(errorOf("t,x\n0,1\n0.5,2\n0.2,3\n"), Contains("strictly increasing"));
+  CHECK_THAT(errorOf("t,x,y\n0,1,2\n1,2\n2,3,4\n"), Contains("demo.csv:3") && Contains("expected 3 values"));
+  CHECK_THAT(errorOf("time,x\n0,1\n"), Contains("first header column must be 't'"));
+  CHECK_THAT(errorOf("t\n0\n1\n2\n"), Contains("at least one position column"));
+  CHECK_THAT(errorOf("t,x\n0,1\n1,abc\n2,3\n"), Contains("expected a number"));
+  CHECK_THAT(errorOf(""), Contains("empty"));
+  CHECK_THROWS_AS(dmp::readDemoCsv("/nonexistent/demo.csv"), common::InputError);
+}
+
+TEST_CASE("savitzky golay recovers a cubic and its derivatives exactly") {
+  // A degree-3 filter is exact on cubics, inside and at the shifted end windows.
+  dmp::Demo demo;
+  demo.columns = {"x"};
+  const int n = 101;
+  demo.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, 2.0);
+  demo.position.resize(1, n);
+  auto x = [](double t) { return 0.1 + 0.3 * t - 0.2 * t * t + 0.05 * t * t * t; };
+  for (int i = 0; i < n; ++i) demo.position(0, i) = x(demo.t_s(i));
+  const dmp::PreparedDemo p = dmp::prepareDemo(demo);
+  for (int i = 0; i < n; ++i) {
+    const double t = p.t_s(i);
+    REQUIRE(p.position(0, i) == Approx(x(t)).margin(1e-12));
+    REQUIRE(p.velocity(0, i) == Approx(0.3 - 0.4 * t + 0.15 * t * t).margin(1e-10));
+    REQUIRE(p.acceleration(0, i) == Approx(-0.4 + 0.3 * t).margin(1e-8));
+  }
+}
+
+TEST_CASE("smoothing attenuates noise in the second derivative") {
+  dmp::Demo demo;
+  demo.columns = {"x"};
+  const int n = 400;
+  demo.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+  demo.position.resize(1, n);
+  std::uint64_t state = 12345;
+  for (int i = 0; i < n; ++i) {  // deterministic +-0.5 mm noise on a parabola x = t^2 (xdd = 2)
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    demo.position(0, i) = demo.t_s(i) * demo.t_s(i) + 1e-3 * u;
+  }
+  const dmp::PreparedDemo p = dmp::prepareDemo(demo);
+  const double dt = 1.0 / (n - 1);
+  double raw_rms = 0, smooth_rms = 0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double fd = (demo.position(0, i + 1) - 2 * demo.position(0, i) + demo.position(0, i - 1)) / (dt * dt);
+    raw_rms += (fd - 2) * (fd - 2);
+    smooth_rms += (p.acceleration(0, i) - 2) * (p.acceleration(0, i) - 2);
+  }
+  INFO("finite differences rms " << std::sqrt(raw_rms / n) << ", savitzky-golay " << std::sqrt(smooth_rms / n));
+  CHECK(smooth_rms < 1e-3 * raw_rms);
+}
+
+TEST_CASE("non-uniform time is resampled onto a uniform grid") {
+  dmp::Demo demo;
+  demo.columns = {"x"};
+  demo.t_s.resize(5);
+  demo.t_s << 1.0, 1.1, 1.5, 1.6, 2.0;  // offset start, uneven steps
+  demo.position.resize(1, 5);
+  for (int i = 0; i < 5; ++i) demo.position(0, i) = 2 * demo.t_s(i) - 1;  // linear: resampling is exact
+  const dmp::PreparedDemo p = dmp::prepareDemo(demo);
+  CHECK(p.t_s(0) == 0.0);
+  CHECK(p.duration_s == Approx(1.0));
+  for (int i = 0; i < 5; ++i) CHECK(p.position(0, i) == Approx(2 * (1.0 + p.t_s(i)) - 1).margin(1e-12));
+}
