@@ -3,12 +3,9 @@
 #include <map>
 #include <memory>
 
-#include "bls/broad_learning_system.hpp"
 #include "common/json_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
-#include "tasks/peg_ring/validate.hpp"
-#include "tasks/node_registry.hpp"
 
 namespace harness {
 namespace {
@@ -19,18 +16,12 @@ using Validator = std::function<void(const std::string& path, const common::Json
 
 const std::map<std::string, Validator>& validators() {
   static const std::map<std::string, Validator> table = {
-      {"experiment", [](const std::string& path, const common::Json&) { tasks::peg_ring::validateExperiment(path); }},
       {"skill", [](const std::string& path, const common::Json& doc) { dmp::skillFromJson(doc, path); }},
-      {"bls_model", [](const std::string& path, const common::Json& doc) { bls::BroadLearningSystem::fromJson(doc, path); }},
   };
   return table;
 }
 
-void validateTree(const std::string& path) {
-  bt::Factory factory;
-  tasks::registerTaskNodes(factory);
-  factory.createTreeFromFile(path);  // throws common::InputError with file and line
-}
+void validateTree(const std::string& path) { throw NotImplemented("validate (tree files: " + path + ")"); }
 
 void validateFile(const std::string& path) {
   if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0) return validateTree(path);
