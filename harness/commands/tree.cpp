@@ -1,19 +1,81 @@
-#include <memory>
+// `harness tree TREE.xml [--png FILE] [--dot FILE] [--trace TRACE.jsonl]`: builds the tree against the
+// tasks' node registry (so a typo in a node ID or port is caught before a batch runs) and draws it.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "bt/bt.hpp"
+#include "common/atomic_file.hpp"
 #include "harness/commands.hpp"
+#include "tasks/node_registry.hpp"
+
+extern char** environ;
 
 namespace harness {
+namespace {
+
+/// Runs graphviz `dot -Tpng` on `dot_path`; the PNG appears at `png_path` whole or not at all.
+void renderPng(const std::string& dot_path, const std::string& png_path) {
+  const std::string tmp = png_path + ".tmp." + std::to_string(::getpid());
+  std::string argv0 = "dot", a1 = "-Tpng", a2 = "-o", a3 = tmp, a4 = dot_path;
+  char* argv[] = {argv0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
+  pid_t pid = 0;
+  if (const int err = ::posix_spawnp(&pid, "dot", nullptr, nullptr, argv, environ); err != 0)
+    throw std::runtime_error(std::string("cannot run graphviz 'dot': ") + std::strerror(err));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error(std::string("waiting for graphviz: ") + std::strerror(errno));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("graphviz 'dot' failed on " + dot_path);
+  }
+  if (std::rename(tmp.c_str(), png_path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(png_path + ": " + std::strerror(errno));
+  }
+}
+
+}  // namespace
 
 void addTreeCommand(CLI::App& app) {
   struct Options {
-    std::string tree, png, trace;
+    std::string tree, png, dot, trace;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("tree", "Validate a behavior tree file; render it with graphviz");
   cmd->add_option("TREE", opt->tree, "BehaviorTree.CPP v4 XML file")->required();
-  cmd->add_option("--png", opt->png, "Write a picture of the tree");
+  cmd->add_option("--png", opt->png, "Write a picture of the tree (paper Table I symbols)");
+  cmd->add_option("--dot", opt->dot, "Write the graphviz source of the picture");
   cmd->add_option("--trace", opt->trace, "Tick trace (JSON Lines) to color the picture by");
-  cmd->callback([] { throw NotImplemented("tree"); });
+  cmd->callback([opt] {
+    bt::Factory factory;
+    tasks::registerTaskNodes(factory);
+    const bt::Tree tree = factory.createTreeFromFile(opt->tree);
+    std::map<std::string, bt::NodeTraceStats> stats;
+    if (!opt->trace.empty()) stats = bt::readTraceSummary(opt->trace);
+    const std::string dot = bt::toDot(tree, opt->trace.empty() ? nullptr : &stats);
+    if (!opt->dot.empty()) common::writeFileAtomic(opt->dot, dot);
+    if (!opt->png.empty()) {
+      const std::string dot_path = opt->png + ".dot.tmp." + std::to_string(::getpid());
+      common::writeFileAtomic(dot_path, dot);
+      try {
+        renderPng(dot_path, opt->png);
+      } catch (...) {
+        std::remove(dot_path.c_str());
+        throw;
+      }
+      std::remove(dot_path.c_str());
+    }
+    std::cout << opt->tree << ": ok (main tree " << tree.mainTreeId() << ", " << tree.nodes().size() << " nodes)\n";
+  });
 }
 
 }  // namespace harness
