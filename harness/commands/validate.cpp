@@ -6,6 +6,7 @@
 #include "common/json_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
+#include "tasks/node_registry.hpp"
 
 namespace harness {
 namespace {
@@ -21,7 +22,11 @@ const std::map<std::string, Validator>& validators() {
   return table;
 }
 
-void validateTree(const std::string& path) { throw NotImplemented("validate (tree files: " + path + ")"); }
+void validateTree(const std::string& path) {
+  bt::Factory factory;
+  tasks::registerTaskNodes(factory);
+  factory.createTreeFromFile(path);  // throws common::InputError with file and line
+}
 
 void validateFile(const std::string& path) {
   if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0) return validateTree(path);
