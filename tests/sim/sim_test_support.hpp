@@ -1,9 +1,10 @@
 #pragma once
-// Helpers shared by the sim tests: the committed worlds, loaded with overrides.
+// Helpers shared by the sim tests: the committed worlds, and variants of them built in code.
 #include <string>
 #include <vector>
 
-#include "sim/world_spec.hpp"
+#include "common/json_file.hpp"
+#include "sim/world.hpp"
 
 namespace sim_test {
 
@@ -11,6 +12,39 @@ inline std::string worldPath(const std::string& name) { return std::string(SKILL
 
 inline sim::WorldSpec pegRing(const std::vector<std::string>& overrides = {}) {
   return sim::loadWorldSpec(worldPath("peg_ring.json"), overrides);
+}
+
+inline common::Json worldJson(const std::string& name) { return common::readJsonFile(worldPath(name)); }
+
+/// The peg-ring world without its ring and with a 20 mm sphere as the tool, whose single contact
+/// point with the table makes penetration and force directly comparable with a contact law.
+inline sim::WorldSpec sphereOnTable(const std::vector<std::string>& overrides = {}) {
+  common::Json doc = worldJson("peg_ring.json");
+  doc.erase("ring");
+  doc["tool"] = {{"type", "sphere"}, {"diameter_m", 0.02}, {"mass_kg", 0.1}, {"material", "steel"}};
+  doc["flange"]["start_position_m"] = {0.5, 0.0, 0.021};  // sphere 1 mm above the table
+  for (const auto& o : overrides) common::applyOverride(doc, o);
+  return sim::parseWorldSpec(doc, "sphereOnTable");
+}
+
+inline void run(sim::World& world, double seconds) {
+  const auto steps = static_cast<long long>(seconds / world.spec().dt_s + 0.5);
+  for (long long i = 0; i < steps; ++i) world.step();
+}
+
+/// Presses the tool down with a feed-forward force (no z stiffness, so the force is exactly the
+/// load) and returns the world after `seconds`.
+inline sim::World pressed(const sim::WorldSpec& spec, double force_n, double seconds = 0.6) {
+  sim::World world(spec, 1);
+  sim::Wrench ff = sim::Wrench::Zero();
+  ff[2] = -force_n;
+  world.commandFeedforward(ff);
+  run(world, seconds);
+  return world;
+}
+
+inline double penetrationM(const sim::World& world) {
+  return world.spec().table.top_z_m - world.toolTipPose().translation().z();
 }
 
 }  // namespace sim_test

@@ -1,5 +1,7 @@
 #include "impedance_law.hpp"
 
+#include <cmath>
+
 namespace sim::detail {
 
 Impulse impedanceImpulse(const ImpedanceSpec& spec, const Eigen::Isometry3d& target, const FlangeState& state,
@@ -14,10 +16,11 @@ Impulse impedanceImpulse(const ImpedanceSpec& spec, const Eigen::Isometry3d& tar
 
   Eigen::Vector3d j_lin, j_rot;
   for (int i = 0; i < 3; ++i) {
-    j_lin[i] = dt_s * (spec.stiffness_n_per_m[i] * e_lin[i] - spec.damping_n_s_per_m[i] * v_lin[i]) /
-               (1.0 + dt_s * spec.damping_n_s_per_m[i] / state.mass_kg);
-    j_rot[i] = dt_s * (spec.stiffness_nm_per_rad[i] * e_rot[i] - spec.damping_nm_s_per_rad[i] * w_rot[i]) /
-               (1.0 + dt_s * spec.damping_nm_s_per_rad[i] / inertia_target(i, i));
+    const double m = state.mass_kg, inertia = inertia_target(i, i);
+    j_lin[i] = dt_s * spec.stiffness_n_per_m[i] * e_lin[i] -
+               m * v_lin[i] * -std::expm1(-dt_s * spec.damping_n_s_per_m[i] / m);
+    j_rot[i] = dt_s * spec.stiffness_nm_per_rad[i] * e_rot[i] -
+               inertia * w_rot[i] * -std::expm1(-dt_s * spec.damping_nm_s_per_rad[i] / inertia);
   }
   return {rd * j_lin, rd * j_rot};
 }

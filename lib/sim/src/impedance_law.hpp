@@ -20,9 +20,11 @@ struct Impulse {
 };
 
 /// Per axis i of the set-point frame, with position error e (rotation error: the rotation vector of
-/// R_d Rᵀ) and velocity v, the impulse over a step h uses implicit damping for stability at any gain:
-///   J_i = h (K_i e_i − D_i v_i) / (1 + h D_i / m_i),
-/// which is h (K_i e_i − D_i v_i⁺) with v⁺ = v + J/m the velocity after the step.
+/// R_d Rᵀ) and velocity v, the impulse over a step h is
+///   J_i = h K_i e_i − m_i v_i (1 − exp(−h D_i / m_i)),
+/// the spring explicit (so a static contact sees exactly K e) and the damper as the exact decay of
+/// the free velocity over the step, which equals h D_i v_i for h D_i ≪ m_i and can never reverse v
+/// (stable at any damping). m_i is the mass (or the inertia about axis i) of flange plus tool.
 Impulse impedanceImpulse(const ImpedanceSpec& spec, const Eigen::Isometry3d& target, const FlangeState& state,
                          double dt_s);
 

@@ -89,7 +89,8 @@ Wrench World::Impl::trueSensorWrench() const {
   const Eigen::Vector3d c_tool = toEigen(tool->getCenterOfMassPosition());
   const Eigen::Vector3d f = toEigen(feedback.m_appliedForceBodyA);
   const Eigen::Vector3d t = toEigen(feedback.m_appliedTorqueBodyA) + (c_flange - p).cross(f);
-  const Eigen::Vector3d weight = spec.tool.mass_kg * spec.gravity_m_per_s2;
+  const Eigen::Vector3d weight =
+      spec.sensor.tare ? Eigen::Vector3d(spec.tool.mass_kg * spec.gravity_m_per_s2) : Eigen::Vector3d::Zero();
   const Eigen::Matrix3d rt = sensor_pose.linear().transpose();
   Wrench w;
   w.head<3>() = rt * (f - weight);

@@ -76,6 +76,9 @@ void World::Impl::build() {
   // error out of the velocity solve and make the contact rigid again.
   info.m_splitImpulse = spec.contact.model == ContactModel::rigid && spec.solver.split_impulse;
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  // With one friction direction Bullet leaves the perpendicular in-plane direction frictionless
+  // when the contact is at rest, and a pushed tool creeps sideways: use both.
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
   const double margin = spec.contact.margin_m;
   const auto& t = spec.table;
@@ -146,6 +149,10 @@ void World::Impl::buildFlangeAndTool() {
     cylinder->setMargin(margin);  // the cylinder keeps its outer size; its core shrinks
     tool_shape = cylinder;
     tool_height = tool_spec.length_m;
+  } else if (tool_spec.type == ToolType::sphere) {
+    // A sphere's margin is its radius: its surface is exact without setting one.
+    tool_shape = shapes.make<btSphereShape>(0.5 * tool_spec.diameter_m);
+    tool_height = tool_spec.diameter_m;
   } else {
     tool_shape = detail::makeBox(tool_spec.size_m, margin, shapes);
     tool_height = tool_spec.size_m.z();

@@ -60,10 +60,13 @@ RingSpec parseRing(const JsonReader& r) {
 
 ToolSpec parseTool(const JsonReader& r) {
   ToolSpec t;
-  t.type = r.oneOf("type", {"peg", "wiper"}) == "peg" ? ToolType::peg : ToolType::wiper;
+  const std::string type = r.oneOf("type", {"peg", "wiper", "sphere"});
+  t.type = type == "peg" ? ToolType::peg : type == "wiper" ? ToolType::wiper : ToolType::sphere;
   if (t.type == ToolType::peg) {
     t.diameter_m = r.positive("diameter_m", t.diameter_m);
     t.length_m = r.positive("length_m", t.length_m);
+  } else if (t.type == ToolType::sphere) {
+    t.diameter_m = r.positive("diameter_m", t.diameter_m);
   } else {
     t.size_m = positive3(r, "size_m", t.size_m);
   }
@@ -113,6 +116,7 @@ void parseSections(const JsonReader& root, WorldSpec& w) {
     w.sensor.torque_noise_std_nm = r.nonNegative("torque_noise_std_nm", w.sensor.torque_noise_std_nm);
     w.sensor.bias = r.vector("bias", 6, w.sensor.bias);
     w.sensor.lowpass_cutoff_hz = r.nonNegative("lowpass_cutoff_hz", w.sensor.lowpass_cutoff_hz);
+    w.sensor.tare = r.boolean("tare", w.sensor.tare);
     r.finish();
   }
   if (root.has("impedance")) {

@@ -13,7 +13,7 @@
 namespace sim {
 
 enum class ContactModel { rigid, linear, hunt_crossley };
-enum class ToolType { peg, wiper };
+enum class ToolType { peg, wiper, sphere };
 
 /// Surface and bulk properties of one material. A contact between materials a and b uses
 /// friction sqrt(mu_a mu_b), restitution max(e_a, e_b), and stiffnesses combined in series.
@@ -66,7 +66,7 @@ struct RingSpec {
 
 struct ToolSpec {
   ToolType type = ToolType::peg;
-  double diameter_m = 0.038;                      ///< peg
+  double diameter_m = 0.038;                      ///< peg; sphere (a probe tip: one contact point)
   double length_m = 0.080;                        ///< peg
   Eigen::Vector3d size_m{0.10, 0.04, 0.01};       ///< wiper pad (x, y, thickness)
   double mass_kg = 0.2;
@@ -87,6 +87,7 @@ struct SensorSpec {
   double torque_noise_std_nm = 0.0;
   Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
   double lowpass_cutoff_hz = 0.0;  ///< first-order low-pass; 0 = off
+  bool tare = true;                ///< subtract the tool's weight (in the current orientation)
 };
 
 /// Cartesian impedance of the flange towards its set point, per axis of the set-point frame.
