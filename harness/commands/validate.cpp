@@ -6,6 +6,7 @@
 #include "common/json_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
+#include "sim/world_spec.hpp"
 #include "tasks/node_registry.hpp"
 
 namespace harness {
@@ -17,6 +18,7 @@ using Validator = std::function<void(const std::string& path, const common::Json
 
 const std::map<std::string, Validator>& validators() {
   static const std::map<std::string, Validator> table = {
+      {"world", [](const std::string& path, const common::Json& doc) { sim::parseWorldSpec(doc, path); }},
       {"skill", [](const std::string& path, const common::Json& doc) { dmp::skillFromJson(doc, path); }},
   };
   return table;
