@@ -1,6 +1,6 @@
 // Per-node tick cost of the behavior-tree engine. Target: <= 15 ns per node tick
 // (BehaviorTree.CPP 4.10 takes about 150 ns per node on this kind of machine).
-// The counter ns_per_node = wall time / number of node ticks (every executeTick, counted by the engine).
+// The counter per_node = CPU time / number of node ticks (every executeTick, counted by the engine).
 #include <benchmark/benchmark.h>
 
 #include <numeric>
@@ -50,8 +50,8 @@ void run(benchmark::State& state, bt::Tree& tree) {
   const std::uint64_t before = nodeTicks(tree);
   for (auto _ : state) benchmark::DoNotOptimize(tree.tickOnce());
   const double ticks = static_cast<double>(nodeTicks(tree) - before);
-  state.counters["ns_per_node"] =
-      benchmark::Counter(ticks * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Seconds of CPU time per node tick (shown with an SI prefix: "8n" = 8 ns).
+  state.counters["per_node"] = benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["nodes_per_tick"] = ticks / static_cast<double>(state.iterations());
 }
 

@@ -68,6 +68,12 @@ const Entry& Node::inputEntry(std::string_view port, const std::type_info& type)
   return *b.entry;
 }
 
+void Node::unwrittenPort(const char* port) const {
+  const PortBinding* b = findPort(port);
+  throw LogicError(path() + ": port '" + port + "' reads blackboard entry '" + (b ? b->key : "") +
+                   "' before it was written");
+}
+
 Entry& Node::outputEntry(std::string_view port, const std::type_info& type) {
   const PortBinding& b = binding(port, type);
   if (b.direction == PortDirection::Input)

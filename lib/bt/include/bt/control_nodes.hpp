@@ -92,8 +92,10 @@ class ParallelNode final : public ControlNode {
  private:
   Status tick() override;
   void halt() override;
-  void afterChildrenAttached() override { done_.assign(children().size(), Status::Idle); }
+  void afterChildrenAttached() override;
   void clear();
+  const TypedEntry<int>* success_count_ = nullptr;
+  const TypedEntry<int>* failure_count_ = nullptr;
   std::vector<Status> done_;  // per child: Idle while unfinished, else its final status
   int successes_ = 0;
   int failures_ = 0;

@@ -57,6 +57,8 @@ class RetryNode final : public DecoratorNode {
  private:
   Status tick() override;
   void halt() override;
+  void afterChildrenAttached() override { num_attempts_ = &inputStorage<int>("num_attempts"); }
+  const TypedEntry<int>* num_attempts_ = nullptr;
   int tries_ = 0;
 };
 
@@ -69,6 +71,8 @@ class RepeatNode final : public DecoratorNode {
  private:
   Status tick() override;
   void halt() override;
+  void afterChildrenAttached() override { num_cycles_ = &inputStorage<int>("num_cycles"); }
+  const TypedEntry<int>* num_cycles_ = nullptr;
   int cycles_ = 0;
 };
 
@@ -81,6 +85,8 @@ class TimeoutNode final : public DecoratorNode {
  private:
   Status tick() override;
   void halt() override;
+  void afterChildrenAttached() override { msec_ = &inputStorage<int>("msec"); }
+  const TypedEntry<int>* msec_ = nullptr;
   bool started_ = false;
   double start_s_ = 0.0;
 };

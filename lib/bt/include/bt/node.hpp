@@ -119,6 +119,18 @@ class Node {
   virtual void halt() {}
 
   void setStatus(Status status);
+  /// The typed storage behind an input port, for nodes that read it every tick without a name lookup.
+  /// Check written() before reading a blackboard-bound entry.
+  template <class T>
+  const TypedEntry<T>& inputStorage(std::string_view port) const {
+    return static_cast<const TypedEntry<T>&>(*binding(port, typeid(T)).entry);
+  }
+  /// The value behind inputStorage(), with getInput's checks for unwritten entries.
+  template <class T>
+  const T& read(const TypedEntry<T>& storage, const char* port) const {
+    if (!storage.written()) unwrittenPort(port);
+    return storage.value;
+  }
   void haltChild(std::size_t index) { children_[index]->haltNode(); }
   void haltChildren(std::size_t first = 0);
   void resetChildren() { haltChildren(0); }
@@ -132,6 +144,7 @@ class Node {
   const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
   Entry& outputEntry(std::string_view port, const std::type_info& type);
   const PortBinding& binding(std::string_view port, const std::type_info& type) const;
+  [[noreturn]] void unwrittenPort(const char* port) const;
 
   std::string name_;
   NodeConfig config_;

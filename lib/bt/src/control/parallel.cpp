@@ -29,6 +29,12 @@ std::string ParallelNode::validate() const {
   return {};
 }
 
+void ParallelNode::afterChildrenAttached() {
+  done_.assign(children().size(), Status::Idle);
+  success_count_ = &inputStorage<int>("success_count");
+  failure_count_ = &inputStorage<int>("failure_count");
+}
+
 void ParallelNode::clear() {
   std::fill(done_.begin(), done_.end(), Status::Idle);
   successes_ = 0;
@@ -39,8 +45,8 @@ Status ParallelNode::tick() {
   const auto& kids = children();
   const std::size_t n = kids.size();
   if (status() == Status::Idle) setStatus(Status::Running);
-  const int need_success = resolveThreshold(getInput<int>("success_count"), n);
-  const int need_failure = resolveThreshold(getInput<int>("failure_count"), n);
+  const int need_success = resolveThreshold(read(*success_count_, "success_count"), n);
+  const int need_failure = resolveThreshold(read(*failure_count_, "failure_count"), n);
   if (need_success > static_cast<int>(n) || need_failure > static_cast<int>(n))
     throw LogicError(path() + ": thresholds exceed the number of children");
   for (std::size_t i = 0; i < n; ++i) {

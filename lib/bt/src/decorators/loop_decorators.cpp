@@ -23,7 +23,7 @@ std::string RetryNode::validate() const { return checkCount(*this, "num_attempts
 // child hands control back to the tree.
 Status RetryNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
-  const int max = getInput<int>("num_attempts");
+  const int max = read(*num_attempts_, "num_attempts");
   while (tries_ < max || max == -1) {
     const Status s = child().executeTick();
     if (s == Status::Running) return s;
@@ -50,7 +50,7 @@ std::string RepeatNode::validate() const { return checkCount(*this, "num_cycles"
 
 Status RepeatNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
-  const int max = getInput<int>("num_cycles");
+  const int max = read(*num_cycles_, "num_cycles");
   while (cycles_ < max || max == -1) {
     const Status s = child().executeTick();
     if (s == Status::Running) return s;
@@ -87,7 +87,7 @@ constexpr double kTimeSlack_s = 1e-9;
 // ticked after its deadline (BehaviorTree.CPP's timer thread checks it between ticks, to the same effect).
 Status TimeoutNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
-  const double limit_s = 1e-3 * getInput<int>("msec");
+  const double limit_s = 1e-3 * read(*msec_, "msec");
   if (!started_) {
     started_ = true;
     start_s_ = now();
