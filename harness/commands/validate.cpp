@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 
+#include "bls/broad_learning_system.hpp"
 #include "common/json_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
@@ -18,6 +19,7 @@ using Validator = std::function<void(const std::string& path, const common::Json
 
 const std::map<std::string, Validator>& validators() {
   static const std::map<std::string, Validator> table = {
+      {"bls_model", [](const std::string& path, const common::Json& doc) { bls::BroadLearningSystem::fromJson(doc, path); }},
       {"world", [](const std::string& path, const common::Json& doc) { sim::parseWorldSpec(doc, path); }},
       {"skill", [](const std::string& path, const common::Json& doc) { dmp::skillFromJson(doc, path); }},
   };
