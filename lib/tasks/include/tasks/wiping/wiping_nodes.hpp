@@ -1,0 +1,34 @@
+#pragma once
+// The behavior-tree leaf nodes of the wiping task (experiments/trees/wiping.xml):
+//
+//   TableClean        Condition  every part lies in the end zone ("perception": the world's ground truth)
+//   PlanStroke        Action     picks the lane with the most dirty parts; outputs start, end (x;y)
+//   TransferToStroke  Action     skill 1: arc to the stroke start at hover height (input goal)
+//   OnTrack           Condition  pad within recovery.deviation_threshold_m of the stroke's reference
+//   Wipe              Action     skill 3: force-controlled stroke (inputs start, end); halted = paused,
+//                                started again = resumed at its phase
+//   ReturnToTrack     Action     skill 2: back above the paused stroke's reference point
+//   LeaveTable        Action     skill 2: lift the pad off the table to hover height
+//
+// The nodes act on a WipingContext found on the root blackboard under "wiping_context" (a pointer
+// set by the runner). Without it they can be built (for `harness tree`) but not ticked.
+#include <string>
+
+#include "bt/factory.hpp"
+#include "sim/world.hpp"
+#include "tasks/wiping/wiping_controller.hpp"
+
+namespace tasks::wiping {
+
+struct WipingContext {
+  WipingController* controller = nullptr;
+  const sim::World* world = nullptr;
+  CleaningSpec cleaning;
+};
+
+/// The blackboard key (on the root blackboard) of the WipingContext pointer.
+inline constexpr const char* kContextKey = "@wiping_context";
+
+void registerWipingNodes(bt::Factory& factory);
+
+}  // namespace tasks::wiping

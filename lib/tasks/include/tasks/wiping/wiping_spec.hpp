@@ -1,0 +1,103 @@
+#pragma once
+// The static description of a tabletop-wiping experiment (paper §III.A): an experiment file with
+// "kind": "experiment" and "task": "wiping", parsed with unknown keys rejected. The live state of a
+// run is in WipingController and the runner. Paths in the file are relative to the file's folder;
+// `--set key=value` overrides apply to the experiment document and, under `world.`, to the world's.
+//
+// The task has three parameters, as in the paper: the start point, the end point and (implied by
+// them) the direction of cleaning. Parts are clean when they lie past the end line on the table.
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/json_file.hpp"
+#include "tasks/experiment_spec.hpp"
+
+namespace tasks::wiping {
+
+/// Where and which way to sweep. The sweep frame: origin `start_m`, axis "along" towards `end_m`,
+/// axis "lateral" = z × along. The end zone is along >= |end - start| (on the table).
+struct CleaningSpec {
+  Eigen::Vector2d start_m{0.30, 0.0};
+  Eigen::Vector2d end_m{0.75, 0.0};
+  double overshoot_m = 0.01;        ///< strokes end this far past the end line (pad centre)
+  double start_clearance_m = 0.01;  ///< the pad lands this far behind the rearmost part of its lane
+};
+
+/// Skills 1 and 2 (pure displacement) and the timing of skill 3.
+struct MotionSpec {
+  double hover_height_m = 0.03;         ///< pad bottom above the table between strokes
+  double transfer_height_scale = 2.0;   ///< c of L(1, c) for skill 1 (the paper scales by 2)
+  double transfer_speed_m_per_s = 0.4;  ///< skill 1 duration = max(min_duration, distance / speed)
+  double retreat_speed_m_per_s = 0.2;   ///< skill 2 (leave the table, return to the track)
+  double min_duration_s = 0.3;
+  double stroke_speed_m_per_s = 0.15;   ///< skill 3: tau = stroke length / speed
+  double approach_speed_m_per_s = 0.05; ///< skill 3: descent of the set point towards the table
+  double contact_speed_m_per_s = 0.01;  ///< ... and, in the last slow_zone_m above it, until contact
+  double slow_zone_m = 0.005;
+  double arrive_tolerance_m = 0.004;    ///< a displacement skill ends when the pad is this close to its goal
+  double settle_timeout_s = 1.5;        ///< ... or this long after its DMP ended
+  double stroke_phase_stop_gain_per_m2 = 2e4;  ///< DMP phase stopping on the in-plane tracking error
+};
+
+/// Hybrid control of skill 3 along the table normal (see force_controller.hpp).
+struct ForceSpec {
+  double contact_force_n = 10.0;            ///< F_d
+  double contact_threshold_n = 3.0;         ///< approach ends (contact) above this normal force
+  double admittance_gain_m_per_n_s = 0.004; ///< k_a: set-point depth rate per newton of force error
+  double proportional_gain = 0.5;           ///< k_p: feed-forward correction per newton of error
+  bool feedforward = true;                  ///< add F_d along −n as a feed-forward force
+  double max_press_depth_m = 0.02;          ///< the set point never goes deeper below the table
+  double settle_s = 0.15;                   ///< force statistics skip this long after each contact
+};
+
+/// A condition on tracking deviation halts a stroke; skill 2 brings the pad back to the track.
+struct RecoverySpec {
+  double deviation_threshold_m = 0.02;  ///< pad centre vs the stroke's reference, in the table plane
+};
+
+/// A human drag during wiping (the paper's red areas): when stroke `stroke` (1-based) has covered
+/// `progress` of its length, a hand pulls the flange `displacement_m` (world frame) away over
+/// `duration_s` through a spring, then lets go.
+struct DragSpec {
+  int stroke = 1;
+  double progress = 0.5;
+  double duration_s = 0.8;
+  Eigen::Vector3d displacement_m{0.0, 0.12, 0.03};
+  double stiffness_n_per_m = 20000.0;
+};
+
+struct WipingExperimentSpec {
+  std::string path;
+  std::string name;
+  std::string description;
+  std::string world_path;
+  std::string tree_path;
+  std::string skill1_path, skill2_path, skill3_path;  ///< resolved
+  double bt_rate_hz = 100.0;
+  std::uint64_t first_seed = 1;
+  int seed_count = 1;
+  double max_sim_time_s = 90.0;
+  double path_sample_period_s = 0.01;  ///< the end-effector path in the run log
+  CleaningSpec cleaning;
+  MotionSpec motion;
+  ForceSpec force;
+  RecoverySpec recovery;
+  std::vector<DragSpec> disturbances;
+  common::Json experiment_document;  ///< after overrides (the config echo of summary.json)
+  common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
+};
+
+/// True if `document` is an experiment of the wiping task (its "task" is "wiping").
+bool isWipingExperiment(const common::Json& document);
+
+/// Validates a wiping experiment (documents read by tasks::loadExperimentSource, overrides applied);
+/// the world document is checked by lib/sim. Throws common::InputError naming the file and key.
+WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source);
+
+/// Reads the file, applies `overrides` ("key.path=value"; "world.…" goes to the world file), validates.
+WipingExperimentSpec loadWipingExperiment(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace tasks::wiping

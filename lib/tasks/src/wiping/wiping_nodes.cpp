@@ -1,0 +1,147 @@
+#include "tasks/wiping/wiping_nodes.hpp"
+
+#include "bt/leaf_nodes.hpp"
+
+namespace tasks::wiping {
+namespace {
+
+WipingContext& wipingContext(const bt::Node& node) {
+  const bt::Entry* e = node.blackboard().find(kContextKey);
+  if (e == nullptr || !e->written())
+    throw bt::LogicError(node.path() + ": no wiping context on the blackboard (run the tree with the wiping runner)");
+  return *node.blackboard().get<WipingContext*>(kContextKey);
+}
+
+bt::Status toStatus(SkillStatus s) {
+  switch (s) {
+    case SkillStatus::Running: return bt::Status::Running;
+    case SkillStatus::Success: return bt::Status::Success;
+    case SkillStatus::Failure: return bt::Status::Failure;
+    case SkillStatus::Idle: break;
+  }
+  return bt::Status::Failure;  // nothing is running: whatever was asked for did not happen
+}
+
+class TableClean final : public bt::ConditionNode {
+ public:
+  using bt::ConditionNode::ConditionNode;
+
+ private:
+  bt::Status tick() override {
+    const WipingContext& c = wipingContext(*this);
+    const auto& setup = c.controller->setup();
+    const auto parts = c.world->groundTruth().part_positions;
+    return partsInEndZone(setup.frame, setup.scene, parts) == static_cast<int>(parts.size()) ? bt::Status::Success
+                                                                                             : bt::Status::Failure;
+  }
+};
+
+class PlanStroke final : public bt::SyncActionNode {
+ public:
+  using bt::SyncActionNode::SyncActionNode;
+  static bt::PortsList providedPorts() {
+    return {bt::OutputPort<Eigen::Vector2d>("start", "{stroke_start}", "pad centre where the stroke lands (x;y, m)"),
+            bt::OutputPort<Eigen::Vector2d>("end", "{stroke_end}", "pad centre where the stroke ends (x;y, m)")};
+  }
+
+ private:
+  bt::Status onTick() override {
+    const WipingContext& c = wipingContext(*this);
+    const auto& setup = c.controller->setup();
+    const StrokePlan plan = planStroke(setup.frame, setup.scene, c.cleaning, c.world->groundTruth().part_positions);
+    if (!plan.valid) return bt::Status::Failure;
+    setOutput("start", plan.start_xy_m);
+    setOutput("end", plan.end_xy_m);
+    return bt::Status::Success;
+  }
+};
+
+/// A displacement skill (1 or 2): started once, polled until the controller says it ended.
+class MoveAction : public bt::StatefulActionNode {
+ public:
+  using bt::StatefulActionNode::StatefulActionNode;
+
+ protected:
+  virtual void start(WipingController& controller) = 0;
+
+ private:
+  bt::Status onStart() override {
+    start(*wipingContext(*this).controller);
+    return bt::Status::Running;
+  }
+  bt::Status onRunning() override { return toStatus(wipingContext(*this).controller->moveStatus()); }
+  void onHalted() override { wipingContext(*this).controller->hold(); }
+};
+
+class TransferToStroke final : public MoveAction {
+ public:
+  using MoveAction::MoveAction;
+  static bt::PortsList providedPorts() {
+    return {bt::InputPort<Eigen::Vector2d>("goal", "stroke start (x;y, m); reached at hover height")};
+  }
+
+ private:
+  void start(WipingController& controller) override { controller.startTransfer(getInput<Eigen::Vector2d>("goal")); }
+};
+
+/// Perception (ground-truth part positions) picks a landing point on the track free of parts.
+class ReturnToTrack final : public MoveAction {
+ public:
+  using MoveAction::MoveAction;
+
+ private:
+  void start(WipingController& controller) override {
+    controller.startReturnToTrack(wipingContext(*this).world->groundTruth().part_positions);
+  }
+};
+
+class LeaveTable final : public MoveAction {
+ public:
+  using MoveAction::MoveAction;
+
+ private:
+  void start(WipingController& controller) override { controller.startLeave(); }
+};
+
+class OnTrack final : public bt::ConditionNode {
+ public:
+  using bt::ConditionNode::ConditionNode;
+
+ private:
+  bt::Status tick() override {
+    const WipingController& c = *wipingContext(*this).controller;
+    return c.trackDeviation_m() <= c.setup().recovery.deviation_threshold_m ? bt::Status::Success
+                                                                            : bt::Status::Failure;
+  }
+};
+
+class Wipe final : public bt::StatefulActionNode {
+ public:
+  using bt::StatefulActionNode::StatefulActionNode;
+  static bt::PortsList providedPorts() {
+    return {bt::InputPort<Eigen::Vector2d>("start", "pad centre where the stroke lands (x;y, m)"),
+            bt::InputPort<Eigen::Vector2d>("end", "pad centre where the stroke ends (x;y, m)")};
+  }
+
+ private:
+  bt::Status onStart() override {
+    wipingContext(*this).controller->startStroke(getInput<Eigen::Vector2d>("start"), getInput<Eigen::Vector2d>("end"));
+    return bt::Status::Running;
+  }
+  bt::Status onRunning() override { return toStatus(wipingContext(*this).controller->strokeStatus()); }
+  void onHalted() override { wipingContext(*this).controller->pauseStroke(); }
+};
+
+}  // namespace
+
+void registerWipingNodes(bt::Factory& factory) {
+  factory.registerNodeType<TableClean>("TableClean");
+  factory.registerNodeType<PlanStroke>("PlanStroke");
+  factory.registerNodeType<TransferToStroke>("TransferToStroke");
+  factory.registerNodeType<OnTrack>("OnTrack");
+  factory.registerNodeType<Wipe>("Wipe");
+  factory.registerNodeType<ReturnToTrack>("ReturnToTrack");
+  factory.registerNodeType<LeaveTable>("LeaveTable");
+}
+
+}  // namespace tasks::wiping

@@ -1,0 +1,151 @@
+#include "tasks/wiping/wiping_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "bt/factory.hpp"
+#include "bt/trace.hpp"
+#include "dmp/skill_file.hpp"
+#include "sim/world.hpp"
+#include "tasks/wiping/wiping_nodes.hpp"
+
+namespace tasks::wiping {
+namespace {
+
+SceneGeometry sceneOf(const sim::WorldSpec& w) {
+  SceneGeometry g;
+  g.table_top_z_m = w.table.top_z_m;
+  g.table_min_m = w.table.center_m - 0.5 * w.table.size_m.head<2>();
+  g.table_max_m = w.table.center_m + 0.5 * w.table.size_m.head<2>();
+  g.pad_width_m = w.tool.size_m.x();
+  g.pad_depth_m = w.tool.size_m.y();
+  g.part_size_m = w.parts ? w.parts->size_m.head<2>().maxCoeff() : 0.0;
+  return g;
+}
+
+struct Skills {
+  dmp::SkillSpec s1, s2, s3;
+};
+
+void checkDimension(const dmp::SkillSpec& s, const std::string& path, int lo) {
+  if (s.dimension() < lo || s.dimension() > 3)
+    throw common::InputError({path, 0, 0, "dimension"},
+                             "the wiping task needs a " + std::string(lo == 3 ? "3-D" : "2-D or 3-D") + " skill");
+}
+
+/// Fires each drag once, when its stroke is pressing and has covered its share of the length.
+class DragScheduler {
+ public:
+  explicit DragScheduler(const std::vector<DragSpec>& drags) : drags_(drags), fired_(drags.size(), false) {}
+  void poll(const WipingController& c, sim::World& world, std::vector<DisturbanceWindow>& windows) {
+    for (std::size_t i = 0; i < drags_.size(); ++i) {
+      const DragSpec& d = drags_[i];
+      if (fired_[i] || c.stats().strokes_started != d.stroke || !c.strokePressing() || c.strokeProgress() < d.progress)
+        continue;
+      sim::Disturbance dist;
+      dist.kind = sim::Disturbance::Kind::drag;
+      dist.start_s = world.time_s();
+      dist.duration_s = d.duration_s;
+      dist.displacement_m = d.displacement_m;
+      dist.drag_stiffness_n_per_m = d.stiffness_n_per_m;
+      world.addDisturbance(dist);
+      windows.push_back({dist.start_s, dist.duration_s, d.displacement_m});
+      fired_[i] = true;
+    }
+  }
+
+ private:
+  const std::vector<DragSpec>& drags_;
+  std::vector<bool> fired_;
+};
+
+}  // namespace
+
+WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Skills skills{dmp::readSkillFile(spec.skill1_path), dmp::readSkillFile(spec.skill2_path),
+                dmp::readSkillFile(spec.skill3_path)};
+  checkDimension(skills.s1, spec.skill1_path, 3);
+  checkDimension(skills.s2, spec.skill2_path, 3);
+  checkDimension(skills.s3, spec.skill3_path, 2);
+
+  bt::Factory factory;
+  registerWipingNodes(factory);
+  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
+
+  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
+  sim::World world(world_spec, seed);
+  WipingSetup setup;
+  setup.motion = spec.motion;
+  setup.force = spec.force;
+  setup.recovery = spec.recovery;
+  setup.frame = SweepFrame::fromCleaning(spec.cleaning);
+  setup.scene = sceneOf(world_spec);
+  setup.skill1 = &skills.s1;
+  setup.skill2 = &skills.s2;
+  setup.skill3 = &skills.s3;
+
+  // The pad starts across the sweep, where the world puts the flange.
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.linear() = Eigen::AngleAxisd(setup.frame.padYaw_rad(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  start.translation() = world_spec.flange.start_position_m;
+  world.resetFlange(start);
+
+  WipingController controller(setup, world);
+  WipingContext context{&controller, &world, spec.cleaning};
+  tree.blackboard().set<WipingContext*>("wiping_context", &context);
+  tree.setClock([&world] { return world.time_s(); });
+  bt::TickTrace trace(tree, 1 << 16);
+
+  WipingRunResult result;
+  result.seed = seed;
+  result.parts_initial_m = world.groundTruth().part_positions;
+  DragScheduler drags(spec.disturbances);
+  const double dt = world_spec.dt_s;
+  double next_sample_s = 0;
+  result.path.reserve(static_cast<std::size_t>(spec.max_sim_time_s / spec.path_sample_period_s) + 2);
+  auto disturbed = [&](double t) {
+    for (const auto& w : result.disturbances)
+      if (t >= w.start_s && t < w.start_s + w.duration_s) return true;
+    return false;
+  };
+  auto advance = [&](double t_next_s) {
+    while (world.time_s() < t_next_s - 0.5 * dt) {
+      drags.poll(controller, world, result.disturbances);
+      controller.step();
+      world.step();
+      if (world.time_s() + 1e-12 >= next_sample_s) {
+        result.path.push_back({world.time_s(), controller.padPosition_m(), controller.activeSkill(),
+                               disturbed(world.time_s()), controller.trueNormalForce_n()});
+        next_sample_s += spec.path_sample_period_s;
+      }
+    }
+  };
+  bt::Status status = bt::Status::Idle;
+  try {
+    status = tree.tickWhileRunning(1.0 / spec.bt_rate_hz, advance, spec.max_sim_time_s);
+    result.tree_status = status == bt::Status::Running ? "TIMEOUT" : bt::toString(status);
+  } catch (const sim::PhysicsError& e) {
+    tree.haltTree();
+    result.tree_status = "ERROR";
+    result.error = e.what();
+  }
+  const auto truth = world.groundTruth();
+  result.parts_final_m = truth.part_positions;
+  result.parts = static_cast<int>(truth.part_positions.size());
+  result.parts_in_zone = partsInEndZone(setup.frame, setup.scene, truth.part_positions);
+  result.success = status == bt::Status::Success && result.parts_in_zone == result.parts;
+  result.sim_time_s = world.time_s();
+  result.steps = world.stepCount();
+  result.stats = controller.stats();
+  std::ostringstream lines;
+  trace.writeJsonLines(lines);
+  std::istringstream in(lines.str());
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) result.trace_lines.push_back(line);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace tasks::wiping

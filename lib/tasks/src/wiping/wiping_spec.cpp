@@ -1,0 +1,148 @@
+#include "tasks/wiping/wiping_spec.hpp"
+
+#include <filesystem>
+
+#include "sim/world_spec.hpp"
+
+namespace tasks::wiping {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& base_file, const std::string& relative) {
+  const fs::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+std::string existingFile(const common::JsonReader& r, const std::string& base, const std::string& key) {
+  const std::string p = resolve(base, r.string(key));
+  if (!fs::is_regular_file(p)) throw r.error(key, "file not found: " + p);
+  return p;
+}
+
+Eigen::Vector2d vector2(const common::JsonReader& r, const std::string& key, const Eigen::Vector2d& fallback) {
+  return r.vector(key, 2, fallback);
+}
+
+CleaningSpec parseCleaning(const common::JsonReader& r) {
+  CleaningSpec c;
+  c.start_m = vector2(r, "start_m", c.start_m);
+  c.end_m = vector2(r, "end_m", c.end_m);
+  if ((c.end_m - c.start_m).norm() < 0.05) throw r.error("end_m", "must be at least 5 cm from start_m");
+  c.overshoot_m = r.inRange("overshoot_m", 0.0, 0.2, c.overshoot_m);
+  c.start_clearance_m = r.inRange("start_clearance_m", 0.0, 0.2, c.start_clearance_m);
+  r.finish();
+  return c;
+}
+
+MotionSpec parseMotion(const common::JsonReader& r) {
+  MotionSpec m;
+  m.hover_height_m = r.inRange("hover_height_m", 0.005, 0.5, m.hover_height_m);
+  m.transfer_height_scale = r.inRange("transfer_height_scale", 0.0, 20.0, m.transfer_height_scale);
+  m.transfer_speed_m_per_s = r.inRange("transfer_speed_m_per_s", 0.01, 2.0, m.transfer_speed_m_per_s);
+  m.retreat_speed_m_per_s = r.inRange("retreat_speed_m_per_s", 0.01, 2.0, m.retreat_speed_m_per_s);
+  m.min_duration_s = r.inRange("min_duration_s", 0.05, 10.0, m.min_duration_s);
+  m.stroke_speed_m_per_s = r.inRange("stroke_speed_m_per_s", 0.01, 1.0, m.stroke_speed_m_per_s);
+  m.approach_speed_m_per_s = r.inRange("approach_speed_m_per_s", 0.005, 0.5, m.approach_speed_m_per_s);
+  m.contact_speed_m_per_s = r.inRange("contact_speed_m_per_s", 0.001, 0.5, m.contact_speed_m_per_s);
+  m.slow_zone_m = r.inRange("slow_zone_m", 0.0, 0.2, m.slow_zone_m);
+  m.arrive_tolerance_m = r.inRange("arrive_tolerance_m", 1e-4, 0.1, m.arrive_tolerance_m);
+  m.settle_timeout_s = r.inRange("settle_timeout_s", 0.0, 10.0, m.settle_timeout_s);
+  m.stroke_phase_stop_gain_per_m2 = r.inRange("stroke_phase_stop_gain_per_m2", 0.0, 1e8, m.stroke_phase_stop_gain_per_m2);
+  r.finish();
+  return m;
+}
+
+ForceSpec parseForce(const common::JsonReader& r) {
+  ForceSpec f;
+  f.contact_force_n = r.inRange("contact_force_n", 0.1, 200.0, f.contact_force_n);
+  f.contact_threshold_n = r.inRange("contact_threshold_n", 0.01, 200.0, f.contact_threshold_n);
+  if (f.contact_threshold_n >= f.contact_force_n)
+    throw r.error("contact_threshold_n", "must be below contact_force_n");
+  f.admittance_gain_m_per_n_s = r.inRange("admittance_gain_m_per_n_s", 0.0, 1.0, f.admittance_gain_m_per_n_s);
+  f.proportional_gain = r.inRange("proportional_gain", 0.0, 10.0, f.proportional_gain);
+  f.feedforward = r.boolean("feedforward", f.feedforward);
+  f.max_press_depth_m = r.inRange("max_press_depth_m", 0.0, 0.1, f.max_press_depth_m);
+  f.settle_s = r.inRange("settle_s", 0.0, 5.0, f.settle_s);
+  r.finish();
+  return f;
+}
+
+DragSpec parseDrag(const common::JsonReader& r) {
+  DragSpec d;
+  if (r.string("type") != "drag") throw r.error("type", "expected \"drag\" (a hand pulling the flange)");
+  d.stroke = static_cast<int>(r.integerInRange("stroke", 1, 1000, d.stroke));
+  d.progress = r.inRange("progress", 0.0, 0.99, d.progress);
+  d.duration_s = r.inRange("duration_s", 0.01, 10.0, d.duration_s);
+  d.displacement_m = r.vector("displacement_m", 3);
+  if (d.displacement_m.norm() > 1.0) throw r.error("displacement_m", "longer than 1 m");
+  d.stiffness_n_per_m = r.inRange("stiffness_n_per_m", 100.0, 1e6, d.stiffness_n_per_m);
+  r.finish();
+  return d;
+}
+
+}  // namespace
+
+bool isWipingExperiment(const common::Json& document) {
+  if (!document.is_object()) return false;
+  const auto it = document.find("task");
+  return it != document.end() && it->is_string() && it->get<std::string>() == "wiping";
+}
+
+WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
+  const common::JsonReader r(source.experiment, source.path);
+  WipingExperimentSpec s;
+  s.path = source.path;
+  if (r.string("kind") != "experiment") throw r.error("kind", "expected \"experiment\"");
+  if (r.string("task") != "wiping") throw r.error("task", "expected \"wiping\"");
+  s.name = r.string("name");
+  if (s.name.empty() || s.name.find_first_of("/\\ \t\n") != std::string::npos)
+    throw r.error("name", "expected a non-empty name without spaces or slashes (it names result files)");
+  s.description = r.string("description", "");
+  r.string("world");  // resolved by loadExperimentSource
+  s.world_path = source.world_path;
+  s.tree_path = existingFile(r, source.path, "tree");
+  {
+    const auto skills = r.object("skills");
+    s.skill1_path = existingFile(skills, source.path, "skill1_transfer");
+    s.skill2_path = existingFile(skills, source.path, "skill2_retreat");
+    s.skill3_path = existingFile(skills, source.path, "skill3_stroke");
+    skills.finish();
+  }
+  s.bt_rate_hz = r.inRange("bt_rate_hz", 1.0, 10000.0, s.bt_rate_hz);
+  if (r.has("seeds")) {
+    const auto seeds = r.object("seeds");
+    s.first_seed = static_cast<std::uint64_t>(seeds.integerInRange("first", 0, (1LL << 53), 1));
+    s.seed_count = static_cast<int>(seeds.integerInRange("count", 1, 10000, s.seed_count));
+    seeds.finish();
+  }
+  s.max_sim_time_s = r.inRange("max_sim_time_s", 0.1, 3600.0, s.max_sim_time_s);
+  s.path_sample_period_s = r.inRange("path_sample_period_s", 1e-3, 1.0, s.path_sample_period_s);
+  if (r.has("cleaning")) s.cleaning = parseCleaning(r.object("cleaning"));
+  if (r.has("motion")) s.motion = parseMotion(r.object("motion"));
+  if (r.has("force")) s.force = parseForce(r.object("force"));
+  if (r.has("recovery")) {
+    const auto rec = r.object("recovery");
+    s.recovery.deviation_threshold_m = rec.inRange("deviation_threshold_m", 1e-3, 0.5, s.recovery.deviation_threshold_m);
+    rec.finish();
+  }
+  if (r.has("disturbances"))
+    for (const auto& d : r.objects("disturbances")) s.disturbances.push_back(parseDrag(d));
+  r.finish();
+
+  // The world must be a tabletop with a wiper; lib/sim validates the rest of it.
+  const sim::WorldSpec world = sim::parseWorldSpec(source.world, source.world_path);
+  if (world.tool.type != sim::ToolType::wiper)
+    throw common::InputError({source.world_path, 0, 0, "tool.type"}, "the wiping task needs \"wiper\"");
+  if (!world.parts) throw common::InputError({source.world_path, 0, 0, "parts"}, "the wiping task needs parts");
+  s.experiment_document = source.experiment;
+  s.world_document = source.world;
+  return s;
+}
+
+WipingExperimentSpec loadWipingExperiment(const std::string& path, const std::vector<std::string>& overrides) {
+  return parseWipingExperiment(loadExperimentSource(path, overrides));
+}
+
+}  // namespace tasks::wiping
