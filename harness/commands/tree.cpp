@@ -7,12 +7,14 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "bt/bt.hpp"
 #include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
 #include "harness/commands.hpp"
 #include "tasks/node_registry.hpp"
 
@@ -43,6 +45,13 @@ void renderPng(const std::string& dot_path, const std::string& png_path) {
   }
 }
 
+/// Output paths are flags: a missing directory is the user's to fix (exit 2), not an internal error.
+void checkOutputPath(const std::string& path, const char* flag) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw common::InputError({"", 0, 0, flag}, "directory '" + parent.string() + "' of '" + path + "' does not exist");
+}
+
 }  // namespace
 
 void addTreeCommand(CLI::App& app) {
@@ -56,6 +65,8 @@ void addTreeCommand(CLI::App& app) {
   cmd->add_option("--dot", opt->dot, "Write the graphviz source of the picture");
   cmd->add_option("--trace", opt->trace, "Tick trace (JSON Lines) to color the picture by");
   cmd->callback([opt] {
+    if (!opt->png.empty()) checkOutputPath(opt->png, "--png");
+    if (!opt->dot.empty()) checkOutputPath(opt->dot, "--dot");
     bt::Factory factory;
     tasks::registerTaskNodes(factory);
     const bt::Tree tree = factory.createTreeFromFile(opt->tree);

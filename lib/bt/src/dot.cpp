@@ -1,6 +1,7 @@
 #include "bt/dot.hpp"
 
 #include <sstream>
+#include <vector>
 
 #include "bt/decorator_nodes.hpp"
 
@@ -42,42 +43,45 @@ void emitNode(std::ostream& out, const Node& node, const std::map<std::string, N
     out << "  subgraph cluster_" << node.uid() << " {\n  label=\"" << escape(sub.treeId())
         << "\"; style=dashed; color=gray50;\n";
   }
-  std::string label;
+  std::vector<std::string> lines;  // escaped one by one, joined with DOT's "\n"
   std::string shape;
   std::string extra;
   const std::string symbol = controlSymbol(node.registrationId());
   switch (node.category()) {
     case NodeCategory::Control:
       shape = "box";
-      label = symbol.empty() ? node.registrationId() : symbol;
-      if (node.name() != node.registrationId()) label += "\\n" + node.name();
-      extra = ", fontsize=18, width=0.6, height=0.5";
+      lines.push_back(symbol.empty() ? node.registrationId() : symbol);
+      if (node.name() != node.registrationId()) lines.push_back(node.name());
+      extra = ", fontsize=18";
       break;
     case NodeCategory::Decorator:
       shape = "hexagon";
-      label = node.registrationId();
-      if (node.name() != node.registrationId()) label += "\\n" + node.name();
+      lines.push_back(node.registrationId());
+      if (node.name() != node.registrationId()) lines.push_back(node.name());
       for (const PortBinding& p : node.ports())
-        label += "\\n" + p.name + "=" + (p.key.empty() ? p.entry->toText() : "{" + p.key + "}");
+        lines.push_back(p.name + "=" + (p.key.empty() ? p.entry->toText() : "{" + p.key + "}"));
       break;
-    case NodeCategory::SubTree: shape = "tab"; label = node.name(); break;
-    case NodeCategory::Action: shape = "box"; label = node.name(); break;
-    case NodeCategory::Condition: shape = "ellipse"; label = node.name(); break;
+    case NodeCategory::SubTree: shape = "tab"; lines.push_back(node.name()); break;
+    case NodeCategory::Action: shape = "box"; lines.push_back(node.name()); break;
+    case NodeCategory::Condition: shape = "ellipse"; lines.push_back(node.name()); break;
   }
-  std::string fill = "#ffffff";
+  // Without a trace, control nodes are shaded so they stand apart from the action boxes.
+  std::string fill = node.category() == NodeCategory::Control ? "#e8eaed" : "#ffffff";
   if (stats != nullptr) {
     const auto it = stats->find(node.path());
     if (it != stats->end()) {
       fill = fillFor(it->second.last);
       const NodeCounts& c = it->second.counts;
-      label += "\\nticks " + std::to_string(c.ticks) + "  S " + std::to_string(c.successes) + "  F " +
-               std::to_string(c.failures);
+      lines.push_back("ticks " + std::to_string(c.ticks) + "  S " + std::to_string(c.successes) + "  F " +
+                      std::to_string(c.failures));
     } else {
       fill = "#eeeeee";  // never ticked in the trace
     }
   }
+  std::string label;
+  for (const std::string& line : lines) label += (label.empty() ? "" : "\\n") + escape(line);
   out << "  n" << node.uid() << " [shape=" << shape << ", style=filled, fillcolor=\"" << fill << "\", label=\""
-      << escape(label) << "\"" << extra << "];\n";
+      << label << "\"" << extra << "];\n";
   emitChildren(out, node, stats, depth + 1);
   if (node.category() == NodeCategory::SubTree) out << "  }\n";
 }
@@ -98,7 +102,7 @@ std::string toDot(const Tree& tree, const std::map<std::string, NodeTraceStats>*
   std::ostringstream out;
   out << "digraph \"" << escape(tree.mainTreeId()) << "\" {\n"
       << "  graph [rankdir=TB, fontname=\"DejaVu Sans\", label=\"" << escape(tree.mainTreeId())
-      << "\", labelloc=t];\n  node [fontname=\"DejaVu Sans\"];\n  edge [arrowhead=none];\n";
+      << "\", labelloc=t, ordering=out];\n  node [fontname=\"DejaVu Sans\"];\n  edge [arrowhead=none];\n";
   emitNode(out, tree.root(), stats, 0);
   out << "}\n";
   return out.str();
