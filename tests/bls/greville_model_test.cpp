@@ -95,3 +95,33 @@ TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
   CHECK(bls_test::penroseResidual(A, model.pseudoInverse()) <= 1e-7);
   CHECK(bls_test::relativeError(model.weights(), minimumNormSolution(A, data.Y)) <= 1e-6);
 }
+
+TEST_CASE("duplicated new samples keep both update methods finite and the pseudo-inverse exact") {
+  // The peg-ring labels repeat: the same wrench can come back with a different correction.
+  std::mt19937_64 rng(34);
+  const bls_test::Dataset data = bls_test::nonlinearMap(40, 0.05, rng);
+  for (const auto update : {bls::UpdateMethod::greville, bls::UpdateMethod::recursive_ridge}) {
+    bls::Config config = grevilleConfig(1e-2);
+    config.update = update;
+    bls::BroadLearningSystem model(config);
+    model.fit(data.X.topRows(10), data.Y.topRows(10));
+    Eigen::MatrixXd X(6, 6), Y(6, 2);
+    X << data.X.row(3), data.X.row(3), data.X.row(20), data.X.row(20), data.X.row(3), data.X.row(21);
+    Y << data.Y.row(3), -data.Y.row(3), data.Y.row(20), data.Y.row(20), data.Y.row(25), data.Y.row(21);
+    for (Eigen::Index i = 0; i < X.rows(); ++i) model.addSamples(X.row(i), Y.row(i));
+    model.addSamples(X, Y);  // and the same rows again as one chunk
+    INFO("update " << bls::toString(update));
+    CHECK(model.weights().allFinite());
+    CHECK(model.predict(data.X).allFinite());
+    if (update == bls::UpdateMethod::greville) {
+      CHECK(model.pseudoInverse().allFinite());
+      CHECK(bls_test::penroseResidual(model.trainingMatrix(), model.pseudoInverse()) <= 1e-8);
+    } else {
+      Eigen::MatrixXd Xall(22, 6), Yall(22, 2);
+      Xall << data.X.topRows(10), X, X;
+      Yall << data.Y.topRows(10), Y, Y;
+      const Eigen::MatrixXd A = model.features(Xall);
+      CHECK(bls_test::relativeError(model.weights(), ridge(A, Yall, 1e-2)) <= 1e-9);
+    }
+  }
+}
