@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fast_exp.hpp"
+
 namespace dmp {
 namespace {
 
@@ -103,7 +105,7 @@ BasisWindow BasisEvaluator::evaluate(double s, double* phi) const {
   }
   double sum = 0;
   for (int j = 0; j < count; ++j) {
-    phi[j] = std::exp(min_exponent - phi[j]);
+    phi[j] = detail::fastExpNonPositive(min_exponent - phi[j]);
     sum += phi[j];
   }
   const double inv = 1.0 / sum;

@@ -1,7 +1,10 @@
 #include "forcing_samples.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+
+#include "fast_exp.hpp"
 
 namespace dmp::detail {
 
@@ -32,28 +35,42 @@ ForcingData buildForcingData(const SkillSpec& spec, const std::vector<PreparedDe
 
 Eigen::MatrixXd fitLwr(const SkillSpec& spec, const ForcingData& data) {
   // Schaal's LWR weights each sample by the raw (unnormalized) psi_l. Its overall scale cancels in the
-  // per-basis solve, so psi_l is shifted by its largest value over the data to avoid underflow.
+  // per-basis solve, so psi_l is shifted by its largest value over the data to avoid underflow, and
+  // samples more than exp(-40) below that maximum are skipped.
   const int D = data.dimension, N = spec.basis.size();
+  const auto n = data.samples.size();
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(D, N);
-  std::vector<double> exponents(data.samples.size());
+  // Per sample s M^T f, per demo M^T M: the per-basis sums are then plain weighted sums.
+  Eigen::MatrixXd mtf(D, static_cast<Eigen::Index>(n));
+  std::vector<Eigen::MatrixXd> mtm;
+  for (const auto& M : data.transforms) mtm.push_back(M.transpose() * M);
+  for (std::size_t t = 0; t < n; ++t) {
+    const ForcingSample& sample = data.samples[t];
+    mtf.col(static_cast<Eigen::Index>(t)) = sample.s * (data.transforms[sample.demo].transpose() * sample.target);
+  }
+  std::vector<double> exponents(n), demo_mass(data.transforms.size());
+  Eigen::MatrixXd A(D, D);
+  Eigen::VectorXd b(D);
   for (int l = 0; l < N; ++l) {
     const double c = spec.basis.centers(l), h = spec.basis.widths(l);
     double min_exponent = INFINITY;
-    for (std::size_t t = 0; t < data.samples.size(); ++t) {
+    for (std::size_t t = 0; t < n; ++t) {
       const double delta = data.samples[t].s - c;
       exponents[t] = h * delta * delta;
       min_exponent = std::min(min_exponent, exponents[t]);
     }
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(D, D);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(D);
-    for (std::size_t t = 0; t < data.samples.size(); ++t) {
-      const double psi = std::exp(min_exponent - exponents[t]);
-      if (psi < 1e-300) continue;
+    b.setZero();
+    std::fill(demo_mass.begin(), demo_mass.end(), 0.0);
+    for (std::size_t t = 0; t < n; ++t) {
+      const double gap = min_exponent - exponents[t];
+      if (gap < -40.0) continue;
+      const double psi = fastExpNonPositive(gap);
       const ForcingSample& sample = data.samples[t];
-      const Eigen::MatrixXd& M = data.transforms[sample.demo];
-      A += psi * sample.s * sample.s * M.transpose() * M;
-      b += psi * sample.s * M.transpose() * sample.target;
+      demo_mass[sample.demo] += psi * sample.s * sample.s;
+      b += psi * mtf.col(static_cast<Eigen::Index>(t));
     }
+    A.setZero();
+    for (std::size_t i = 0; i < mtm.size(); ++i) A += demo_mass[i] * mtm[i];
     // A tiny ridge keeps dimensions that no demo excites (a singular M) at zero instead of NaN.
     A.diagonal().array() += 1e-12 * (A.trace() / D + 1e-300);
     weights.col(l) = A.ldlt().solve(b);

@@ -7,6 +7,7 @@
 
 #include "common/input_error.hpp"
 #include "dmp/forcing_transform.hpp"
+#include "fast_exp.hpp"
 #include "integration.hpp"
 
 namespace dmp {
@@ -120,7 +121,7 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   phi_.resize(basis_.maxWindow());
 }
 
-double Rollout::phase() const { return std::exp(-alpha_ * t_phase_ / tau_); }
+double Rollout::phase() const { return detail::fastExpNonPositive(-alpha_ * t_phase_ / tau_); }
 
 bool Rollout::done() const {
   if (t_phase_ < tau_ * (1 - 1e-12)) return false;
@@ -130,7 +131,7 @@ bool Rollout::done() const {
 }
 
 void Rollout::forcingAt(double phase_time_s, double* out) {
-  const double s = std::exp(-alpha_ * phase_time_s / tau_);
+  const double s = detail::fastExpNonPositive(-alpha_ * phase_time_s / tau_);
   const BasisWindow window = basis_.evaluate(s, phi_.data());
   const Eigen::Index D = W_.rows();
   raw_.setZero();
