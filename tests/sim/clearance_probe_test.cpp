@@ -54,3 +54,10 @@ TEST_CASE("probe wrench points from the contact towards the ring axis", "[sim][p
     CHECK(torque.head<2>().normalized().dot(expected.head<2>().normalized()) > 0.95);
   }
 }
+
+TEST_CASE("a chamfer widens the capture range of the hole", "[sim][probe]") {
+  // 1.5 mm off: beyond the 1 mm clearance, so the plain ring stops the peg; a 2 mm chamfer guides it in.
+  const Eigen::Vector2d offset(0.0, -0.0015);
+  CHECK_FALSE(sim::runProbe(sim_test::pegRing(), 1, offset).inserted);
+  CHECK(sim::runProbe(sim_test::pegRing({"ring.chamfer_m=0.002"}), 1, offset).inserted);
+}

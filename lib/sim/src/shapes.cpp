@@ -55,7 +55,6 @@ RingShape makeRingShape(const RingSpec& ring, double margin_m, ShapeStore& store
     for (int v = 0; v < hull.vertices.size(); ++v) piece->addPoint(hull.vertices[v], false);
     piece->recalcLocalAabb();
     piece->setMargin(margin_m);
-    piece->initializePolyhedralFeatures();
     staging->addChildShape(btTransform::getIdentity(), piece);
     masses.push_back(1.0);
   }
