@@ -27,13 +27,15 @@ inline double fastExpNonPositive(double x) {
   const auto k = static_cast<std::int64_t>(kd);
   const double r = (x - kd * kLn2Hi) - kd * kLn2Lo;
   const double r2 = r * r;
-  // 1 + r + r^2/2 + ... + r^6/720, grouped for instruction-level parallelism.
-  const double p = (1.0 + r) + r2 * ((0.5 + r * (1.0 / 6)) + r2 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720)));
+  // exp(r) - 1 = r + r^2/2 + ... + r^6/720, grouped for instruction-level parallelism; adding the 1
+  // last (t + t q) keeps the rounding error near half an ulp.
+  const double q = r + r2 * ((0.5 + r * (1.0 / 6)) + r2 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720)));
   const std::int64_t m = k >> 5;  // floor(k / 32) for negative k too (arithmetic shift)
   const auto bits = static_cast<std::uint64_t>(m + 1023) << 52;
   double scale;
   std::memcpy(&scale, &bits, sizeof scale);
-  return p * kTwoToTheJOver32[static_cast<std::size_t>(k & 31)] * scale;
+  const double t = kTwoToTheJOver32[static_cast<std::size_t>(k & 31)];
+  return (t + t * q) * scale;
 }
 
 }  // namespace dmp::detail
