@@ -50,9 +50,7 @@ void stepBenchmark(benchmark::State& state, dmp::Integrator integrator) {
     benchmark::DoNotOptimize(rollout.position().data());
     total += steps;
   }
-  state.SetItemsProcessed(total);
-  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(total) * 1e-9,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(total);  // ns per step = time per iteration / 1000
 }
 
 void BM_StepRk4(benchmark::State& state) { stepBenchmark(state, dmp::Integrator::rk4); }
