@@ -50,11 +50,11 @@ inline Skills writeSkills(const test_support::TempDir& dir) {
   return s;
 }
 
-/// An experiment file in `dir` on experiments/wiping/tabletop_world.json and the shipped tree, with
+/// An experiment file in `dir` on worlds/tabletop.json and the shipped tree, with
 /// `extra` (JSON members, without braces) appended.
 inline std::string writeExperiment(const test_support::TempDir& dir, const Skills& skills, const std::string& extra = "") {
   const std::string text = R"({"kind": "experiment", "task": "wiping", "name": "test",
-    "world": ")" + sourcePath("experiments/wiping/tabletop_world.json") +
+    "world": ")" + sourcePath("worlds/tabletop.json") +
                            R"(", "tree": ")" + sourcePath("experiments/trees/wiping.xml") + R"(",
     "skills": {"skill1_transfer": ")" + skills.transfer + R"(", "skill2_retreat": ")" + skills.retreat +
                            R"(", "skill3_stroke": ")" + skills.stroke + R"("})" + (extra.empty() ? "" : ", " + extra) +
