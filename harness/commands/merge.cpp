@@ -1,5 +1,8 @@
+#include <iostream>
 #include <memory>
 
+#include "harness/batch/merge.hpp"
+#include "harness/batch/result_writer.hpp"
 #include "harness/commands.hpp"
 
 namespace harness {
@@ -11,9 +14,12 @@ void addMergeCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("merge", "Join --shard result directories into one result");
-  cmd->add_option("SHARD_DIR", opt->shards, "Shard result directories")->required();
+  cmd->add_option("SHARD_DIR", opt->shards, "Shard result directories (all N shards of one batch)")->required();
   cmd->add_option("--out", opt->out, "Merged result directory")->required();
-  cmd->callback([] { throw NotImplemented("merge"); });
+  cmd->callback([opt] {
+    const auto report = batch::mergeShards(opt->shards, opt->out);
+    std::cout << "merged " << report.shards << " shards, " << report.runs << " runs into " << opt->out << '\n';
+  });
 }
 
 }  // namespace harness

@@ -1,0 +1,71 @@
+#include "harness/batch/merge.hpp"
+
+#include <filesystem>
+#include <map>
+
+#include "harness/batch/manifest.hpp"
+#include "harness/batch/result_writer.hpp"
+#include "harness/batch/run_status.hpp"
+
+namespace harness::batch {
+
+namespace fs = std::filesystem;
+
+MergeReport mergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  if (shard_dirs.empty()) throw common::InputError({"SHARD_DIR", 0, 0, ""}, "no shard directories given");
+  std::vector<Manifest> manifests;
+  std::map<int, std::string> by_index;
+  for (const auto& dir : shard_dirs) {
+    manifests.push_back(readManifest(dir));
+    const Manifest& m = manifests.back();
+    const std::string path = manifestPath(dir);
+    if (m.shard.count != manifests.front().shard.count)
+      throw common::InputError({path, 0, 0, "shard.count"}, "shard " + m.shard.text() + " of a batch split " +
+                                                                std::to_string(m.shard.count) + " ways, but " +
+                                                                shard_dirs.front() + " is split " +
+                                                                std::to_string(manifests.front().shard.count) + " ways");
+    const std::string diff = batchDifference(manifests.front(), m);
+    if (!diff.empty())
+      throw common::InputError({path, 0, 0, diff}, "not a shard of the same batch as " + shard_dirs.front() +
+                                                       ": the " + diff + " differs");
+    const auto [it, fresh] = by_index.emplace(m.shard.index, dir);
+    if (!fresh)
+      throw common::InputError({path, 0, 0, "shard.index"}, "shard " + m.shard.text() + " given twice (also " +
+                                                                it->second + ")");
+  }
+  const int count = manifests.front().shard.count;
+  for (int k = 1; k <= count; ++k)
+    if (!by_index.count(k))
+      throw common::InputError({"SHARD_DIR", 0, 0, ""}, "shard " + std::to_string(k) + "/" + std::to_string(count) +
+                                                            " is missing");
+  if (fs::exists(manifestPath(out_dir)) || (fs::is_directory(fs::path(out_dir) / "runs") &&
+                                            !fs::is_empty(fs::path(out_dir) / "runs")))
+    throw common::InputError({out_dir, 0, 0, ""}, "already holds a batch; choose another --out");
+
+  Manifest merged = manifests.front();
+  merged.shard = Shard{};
+  const BatchPlan plan = planFromManifest(merged);
+  // Check every shard first, so a refused merge leaves no half-filled --out behind.
+  for (const auto& run : plan.runs)
+    for (const auto& [k, dir] : by_index) {
+      if (!inShard(run, Shard{k, count})) continue;
+      const RunStatus st = inspectRun(dir, run);
+      if (!st.done())
+        throw common::InputError({runLogPath(dir, run), 0, 0, ""},
+                                 std::string("run ") + runStateName(st.state) + " in shard " + Shard{k, count}.text() +
+                                     "; finish it with harness run --resume --shard " + Shard{k, count}.text());
+    }
+  fs::create_directories(fs::path(out_dir) / "runs");
+  for (const auto& run : plan.runs) {
+    const int k = static_cast<int>(run.index % static_cast<std::size_t>(count)) + 1;
+    const std::string& dir = by_index.at(k);
+    for (const auto& [from, to] : {std::pair{runLogPath(dir, run), runLogPath(out_dir, run)},
+                                   std::pair{runFailurePath(dir, run), runFailurePath(out_dir, run)}})
+      if (fs::exists(from)) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  }
+  writeManifest(out_dir, merged);
+  writeResult(out_dir, plan, plan.runs);
+  return {shard_dirs.size(), plan.runs.size()};
+}
+
+}  // namespace harness::batch

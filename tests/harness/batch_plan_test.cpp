@@ -1,0 +1,103 @@
+// Sweep expansion into groups × seeds, and --shard K/N: a partition of the batch.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "batch_test_fixture.hpp"
+#include "common/input_error.hpp"
+#include "harness/batch/run_plan.hpp"
+#include "harness/batch/shard.hpp"
+
+using namespace harness::batch;
+
+namespace {
+
+BatchPlan planOf(const test_support::TempDir& dir, const std::string& extra, const std::string& seeds = "") {
+  const auto source = tasks::loadExperimentSource(batch_test::writeExperiment(dir, extra));
+  return makePlan(source, batchSeeds(tasks::parseExperimentSpec(source), seeds));
+}
+
+}  // namespace
+
+TEST_CASE("a sweep plans the product of its axes times the seeds in group-major order") {
+  test_support::TempDir dir;
+  const auto plan = planOf(dir, R"(, "sweep": {"policy.type": ["spiral", "random"],
+      "trials.insertions": [2, 3, 4], "world.noise": [0.0, 0.5]})");
+  REQUIRE(plan.groups.size() == 2 * 3 * 2);
+  REQUIRE(plan.runs.size() == 12 * 3);
+  std::set<std::string> names, ids;
+  for (const auto& g : plan.groups) {
+    names.insert(g.name);
+    CHECK(g.assignments.size() == 3);
+  }
+  CHECK(names.size() == plan.groups.size());
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    const auto& r = plan.runs[i];
+    CHECK(r.index == i);
+    CHECK(r.group == i / 3);
+    CHECK(r.seed == 1 + i % 3);
+    ids.insert(r.run_id);
+    // Each group's spec carries its own point: the run's trial count follows its trials.insertions value.
+    const auto& spec = plan.groups[r.group].spec;
+    CHECK(r.trials == spec.totalInsertions());
+  }
+  CHECK(ids.size() == plan.runs.size());
+  // The world axis reaches the world document of its group only.
+  std::set<double> noise;
+  for (const auto& g : plan.groups) noise.insert(g.spec.world_document.at("noise").get<double>());
+  CHECK(noise == std::set<double>{0.0, 0.5});
+  CHECK(plan.base.world_document.at("noise").get<double>() == 0.0);
+}
+
+TEST_CASE("planning is deterministic and --seeds replaces the file's seeds") {
+  test_support::TempDir dir;
+  const auto a = planOf(dir, R"(, "sweep": {"policy.type": ["spiral", "random"]})", "5..8");
+  const auto b = planOf(dir, R"(, "sweep": {"policy.type": ["spiral", "random"]})", "5..8");
+  REQUIRE(a.runs.size() == 8);
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    CHECK(a.runs[i].run_id == b.runs[i].run_id);
+    CHECK(a.runs[i].seed == 5 + i % 4);
+  }
+  CHECK(planOf(dir, "").groups.size() == 1);
+  CHECK(planOf(dir, "").groups[0].name.empty());
+}
+
+TEST_CASE("a bad sweep value is an input error before anything runs") {
+  test_support::TempDir dir;
+  CHECK_THROWS_AS(planOf(dir, R"(, "sweep": {"policy.type": ["spiral", "teleport"]})"), common::InputError);
+  CHECK_THROWS_AS(planOf(dir, R"(, "sweep": {"trials.max_attempts": [-3]})"), common::InputError);
+}
+
+TEST_CASE("shards partition the batch and are balanced") {
+  test_support::TempDir dir;
+  const auto plan = planOf(dir, R"(, "sweep": {"policy.type": ["spiral", "random"], "trials.insertions": [2, 3, 4]})",
+                           "1..7");
+  const std::size_t n_runs = plan.runs.size();
+  for (int count = 1; count <= 9; ++count) {
+    std::vector<int> owner(n_runs, 0);
+    std::size_t smallest = n_runs, largest = 0;
+    for (int k = 1; k <= count; ++k) {
+      const auto mine = shardRuns(plan, parseShard(std::to_string(k) + "/" + std::to_string(count)));
+      smallest = std::min(smallest, mine.size());
+      largest = std::max(largest, mine.size());
+      for (std::size_t i = 0; i < mine.size(); ++i) {
+        ++owner[mine[i].index];
+        if (i > 0) CHECK(mine[i - 1].index < mine[i].index);  // batch order kept
+      }
+    }
+    INFO("count " << count);
+    for (int o : owner) CHECK(o == 1);
+    CHECK(largest - smallest <= 1);
+  }
+}
+
+TEST_CASE("shard flags other than K/N with 1 <= K <= N are input errors") {
+  for (const char* bad : {"", "1", "0/2", "3/2", "1/0", "a/b", "1/2/3", "-1/2", "1/ 2", "1/99999999"}) {
+    INFO(bad);
+    CHECK_THROWS_AS(parseShard(bad), common::InputError);
+  }
+  const Shard s = parseShard("3/4");
+  CHECK(s.index == 3);
+  CHECK(s.count == 4);
+  CHECK(s.text() == "3/4");
+}
