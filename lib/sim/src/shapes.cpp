@@ -76,9 +76,16 @@ RingShape makeRingShape(const RingSpec& ring, double margin_m, ShapeStore& store
   for (auto m : masses) total += m;
   for (auto& m : masses) m *= ring.mass_kg / total;
   RingShape out;
-  btVector3 inertia;
+  btVector3 principal_inertia;
   btTransform principal;
-  staging->calculatePrincipalAxisTransform(masses.data(), principal, inertia);
+  staging->calculatePrincipalAxisTransform(masses.data(), principal, principal_inertia);
+  // With N-fold symmetry (N ≥ 3) the ring-frame axes are already principal, but the eigen solver may
+  // return any rotation about z; keep the ring's axes, so that the peg's bounding box in the
+  // compound's frame (which picks the children to test) is not inflated by that rotation.
+  const btMatrix3x3& r = principal.getBasis();
+  const btMatrix3x3 tensor = r.scaled(principal_inertia) * r.transpose();
+  const btVector3 inertia(tensor[0][0], tensor[1][1], tensor[2][2]);
+  principal.setBasis(btMatrix3x3::getIdentity());
   out.shape = store.make<btCompoundShape>(true, ring.pieces + ring.feet);
   for (int i = 0; i < staging->getNumChildShapes(); ++i)
     out.shape->addChildShape(principal.inverse() * staging->getChildTransform(i), staging->getChildShape(i));
