@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "common/json_file.hpp"
 
@@ -52,11 +53,12 @@ TEST_CASE("probe applies --set to the world", "[harness][probe]") {
 }
 
 TEST_CASE("probe rejects bad input with exit code 2 and one line", "[harness][probe]") {
-  for (const std::string args : {"probe " + kWorld + " --offset 1",
-                                 "probe " + kWorld + " --offset 0,0 --set ring.pieces=3",
-                                 "probe " + kWorld + " --offset 0,0 --set contact.modle=rigid",
-                                 "probe /no/such/world.json --offset 0,0",
-                                 "probe " + std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json --offset 0,0"}) {
+  const std::vector<std::string> cases = {"probe " + kWorld + " --offset 1",
+                                          "probe " + kWorld + " --offset 0,0 --set ring.pieces=3",
+                                          "probe " + kWorld + " --offset 0,0 --set contact.modle=rigid",
+                                          "probe /no/such/world.json --offset 0,0",
+                                          "probe " + std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json --offset 0,0"};
+  for (const std::string& args : cases) {
     const auto run = harness(args);
     INFO(args << " -> " << run.out);
     CHECK(run.exit_code == 2);
