@@ -54,6 +54,8 @@ btRigidBody* World::Impl::addBody(btCollisionShape* shape, double mass_kg, const
   const auto& m = spec.materials.at(material);
   body->setFriction(m.friction);
   body->setRestitution(m.restitution);
+  // Only touching points go to the solver; speculative ones (gap > 0) would only add rows.
+  body->setContactProcessingThreshold(0.0);
   btRigidBody* raw = body.get();
   world->addRigidBody(raw);
   bodies.push_back(std::move(body));
