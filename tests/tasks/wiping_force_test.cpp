@@ -82,7 +82,8 @@ TEST_CASE("wiping force regulation holds the set force within 15 percent RMS on 
   REQUIRE(run.samples > 1000);
   CHECK(run.rms_error_n < 0.15 * set_force_n);
   CHECK(std::abs(run.mean_n - set_force_n) < 0.03 * set_force_n);  // the integrator removes the offset
-  // In the plane the pad lags its reference by the friction's static deflection plus a few mm of
-  // velocity lag; the normal force loop must not add to it.
-  CHECK(run.max_deviation_m < run.friction_lag_m + 0.006);
+  // In the plane the pad lags its reference by the friction's static deflection plus the velocity lag;
+  // nominal wiping must stay well inside the band that would make the tree call it a disturbance.
+  CHECK(run.max_deviation_m > run.friction_lag_m);  // friction is real: the pad drags behind
+  CHECK(run.max_deviation_m < 0.75 * RecoverySpec{}.deviation_threshold_m);
 }
