@@ -8,7 +8,9 @@
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
 #include "sim/world_spec.hpp"
+#include "tasks/peg_ring/validate.hpp"
 #include "tasks/node_registry.hpp"
+#include "tasks/wiping/wiping_cli.hpp"
 
 namespace harness {
 namespace {
@@ -19,9 +21,13 @@ using Validator = std::function<void(const std::string& path, const common::Json
 
 const std::map<std::string, Validator>& validators() {
   static const std::map<std::string, Validator> table = {
-      {"bls_model", [](const std::string& path, const common::Json& doc) { bls::BroadLearningSystem::fromJson(doc, path); }},
       {"world", [](const std::string& path, const common::Json& doc) { sim::parseWorldSpec(doc, path); }},
+      {"experiment", [](const std::string& path, const common::Json& doc) {
+         if (doc.value("task", "") == "wiping") return tasks::wiping::validateWipingExperiment(path);
+         tasks::peg_ring::validateExperiment(path);
+       }},
       {"skill", [](const std::string& path, const common::Json& doc) { dmp::skillFromJson(doc, path); }},
+      {"bls_model", [](const std::string& path, const common::Json& doc) { bls::BroadLearningSystem::fromJson(doc, path); }},
   };
   return table;
 }

@@ -52,14 +52,12 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.type = parsePolicyType(r);
   if (r.has("bls")) {
     const auto b = r.object("bls");
-    p.bls.feature_windows = static_cast<int>(b.integerInRange("feature_windows", 1, 1000, p.bls.feature_windows));
-    p.bls.nodes_per_window = static_cast<int>(b.integerInRange("nodes_per_window", 1, 1000, p.bls.nodes_per_window));
-    p.bls.enhancement_nodes =
-        static_cast<int>(b.integerInRange("enhancement_nodes", 0, 100000, p.bls.enhancement_nodes));
-    p.bls.shrink = b.positive("shrink", p.bls.shrink);
-    p.bls.ridge = b.nonNegative("ridge", p.bls.ridge);
-    b.finish();
+    for (const char* derived : {"update", "seed"})
+      if (b.has(derived)) throw b.error(derived, "is set by the policy type and the run's seed, not by the file");
+    p.bls = bls::configFromJson(b);
   }
+  p.bls.update = p.type == PolicyType::BlsRecursiveRidge ? bls::UpdateMethod::recursive_ridge
+                                                         : bls::UpdateMethod::greville;
   p.calibration_directions =
       static_cast<int>(r.integerInRange("calibration_directions", 2, 360, p.calibration_directions));
   p.calibration_radius_m = r.inRange("calibration_radius_m", 1e-4, 0.02, p.calibration_radius_m);
@@ -67,6 +65,7 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.spiral_pitch_m = r.inRange("spiral_pitch_m", 1e-5, 0.01, p.spiral_pitch_m);
   p.spiral_step_m = r.inRange("spiral_step_m", 1e-5, 0.01, p.spiral_step_m);
   p.max_correction_m = r.inRange("max_correction_m", 1e-4, 0.05, p.max_correction_m);
+  p.input_scaling = r.oneOf("input_scaling", {"per_newton", "raw"}, p.input_scaling);
   r.finish();
   return p;
 }
@@ -96,7 +95,11 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   m.descend_duration_s = r.inRange("descend_duration_s", 0.01, 60.0, m.descend_duration_s);
   m.retract_duration_s = r.inRange("retract_duration_s", 0.01, 60.0, m.retract_duration_s);
   m.settle_s = r.inRange("settle_s", 0.0, 10.0, m.settle_s);
+  m.press_force_n = r.inRange("press_force_n", 0.0, 200.0, m.press_force_n);
   m.attempt_timeout_s = r.inRange("attempt_timeout_s", 0.05, 600.0, m.attempt_timeout_s);
+  m.transfer_shape_scale = r.vector("transfer_shape_scale", 2, m.transfer_shape_scale);
+  m.descend_shape_scale = r.vector("descend_shape_scale", 2, m.descend_shape_scale);
+  m.retract_shape_scale = r.vector("retract_shape_scale", 2, m.retract_shape_scale);
   r.finish();
   return m;
 }

@@ -1,11 +1,14 @@
 #include "tasks/node_registry.hpp"
 
+#include "tasks/peg_ring/nodes.hpp"
+#include "tasks/wiping/wiping_nodes.hpp"
+
 namespace tasks {
 
 void registerTaskNodes(bt::Factory& factory) {
-  // The tasks add their leaf nodes here (peg_ring/, wiping/), e.g.
-  //   factory.registerNodeType<peg_ring::InsertAction>("Insert");
-  static_cast<void>(factory);
+  // Without a live task context: enough to build (validate, render) a tree, not to tick it.
+  peg_ring::registerPegRingNodes(factory, nullptr);
+  wiping::registerWipingNodes(factory);
 }
 
 }  // namespace tasks

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bls/config.hpp"
 #include "common/json_file.hpp"
 
 namespace tasks {
@@ -26,24 +27,22 @@ struct ExperimentSource {
 enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random };
 const char* policyTypeName(PolicyType type);
 
-/// The Broad Learning System's structure (lib/bls Config) as read from the file.
-struct BlsSettings {
-  int feature_windows = 6;
-  int nodes_per_window = 10;
-  int enhancement_nodes = 100;
-  double shrink = 0.8;
-  double ridge = 1e-3;
-};
-
 struct PolicySpec {
   PolicyType type = PolicyType::Bls;
-  BlsSettings bls;
+  /// The BLS of the bls* policies (lib/bls keys). `update` follows the policy type (bls: greville,
+  /// bls_rr: recursive_ridge) and `seed` is derived from the run's seed, so the file may not set them.
+  bls::Config bls;
   int calibration_directions = 8;        ///< K probes of the paper's Fig. 12 (blue points)
   double calibration_radius_m = 0.002;   ///< at 2 mm from the true centre
   double search_radius_m = 0.005;        ///< the uncertainty disk of `random`, the extent of `spiral`
   double spiral_pitch_m = 0.001;         ///< radial gap between turns; must be <= the clearance
   double spiral_step_m = 0.001;          ///< arc length between successive spiral probes
   double max_correction_m = 0.008;       ///< learned corrections are clipped to this length (safety)
+  /// The BLS input: "per_newton" (default) divides the 6-D wrench by its force magnitude (floored at 1 N),
+  /// leaving the contact's geometry (force direction, centre-of-pressure lever arm, m); "raw" feeds the
+  /// wrench as measured. Every contact settles at the same press force, so |F| carries no information,
+  /// and once the BLS z-scores its inputs on the calibration data a near-constant Fz would only amplify noise.
+  std::string input_scaling = "per_newton";
 };
 
 /// Where the first insertion of a trial starts: uniform over the annulus r in [min, max] around the ring
@@ -68,7 +67,16 @@ struct MotionSpec {
   double descend_duration_s = 0.35;
   double retract_duration_s = 0.2;
   double settle_s = 0.08;           ///< the wrench is averaged over this window after contact settles
+  /// When the guard trips, the set point moves to press_force_n / k_z below the measured tip, so every
+  /// contact settles at the same press force wherever (and however fast) it happened.
+  double press_force_n = 6.0;
   double attempt_timeout_s = 3.0;   ///< an attempt that neither contacts nor ends is a failure
+  /// Shape scales (b, c) of eq. 13 per skill. The descent and the retreat are straight (0, 0): only the
+  /// demo's speed profile along the axis is kept, since a lateral wiggle of the demo would be a
+  /// millimetre-size error at the hole; the transfer keeps its arc (1, 1).
+  Eigen::Vector2d transfer_shape_scale{1.0, 1.0};
+  Eigen::Vector2d descend_shape_scale{0.0, 0.0};
+  Eigen::Vector2d retract_shape_scale{0.0, 0.0};
 };
 
 /// Sensing as in the paper: contact when |f| > h1, success when |f - f_d| < h2. The wrench distance uses

@@ -1,6 +1,8 @@
 #include "tasks/peg_ring/policy.hpp"
 #include <cmath>
+#include <stdexcept>
 
+#include "tasks/peg_ring/bls_policy.hpp"
 #include "tasks/peg_ring/search_policies.hpp"
 
 namespace tasks::peg_ring {
@@ -15,10 +17,11 @@ std::unique_ptr<Policy> makePolicy(const PolicySpec& spec, std::uint64_t seed) {
   switch (spec.type) {
     case PolicyType::Spiral: return std::make_unique<SpiralPolicy>(spec);
     case PolicyType::Random: return std::make_unique<RandomPolicy>(spec, seed);
-    default: break;
+    case PolicyType::Bls:
+    case PolicyType::BlsRecursiveRidge:
+    case PolicyType::BlsFrozen: return std::make_unique<BlsPolicy>(spec, seed);
   }
-  throw common::InputError({"", 0, 0, "policy.type"},
-                           std::string("policy '") + policyTypeName(spec.type) + "' needs lib/bls, not built yet");
+  throw std::logic_error("unknown policy type");
 }
 
 }  // namespace tasks::peg_ring

@@ -1,0 +1,114 @@
+#pragma once
+// The live state of a peg-ring run that the behavior-tree leaves act on: the world, the motion being
+// tracked, the sensing of the current descent, the policy, and the record of the trial in progress.
+// Nodes stay thin; what an attempt does lives here, so calibration runs the very same descent.
+#include <memory>
+#include <vector>
+
+#include "dmp/skill_spec.hpp"
+#include "sim/world.hpp"
+#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/guarded_motion.hpp"
+#include "tasks/peg_ring/policy.hpp"
+#include "tasks/peg_ring/records.hpp"
+
+namespace tasks::peg_ring {
+
+/// The three skills of the task (fitted DMPs from experiments/skills).
+struct Skills {
+  dmp::SkillSpec transfer;  ///< arc between insertion points at approach height
+  dmp::SkillSpec descend;   ///< vertical insertion
+  dmp::SkillSpec retract;   ///< back up to approach height
+};
+
+enum class DescentState { Running, ConcludedContact, ConcludedNoContact };
+
+class PegRingContext {
+ public:
+  PegRingContext(const ExperimentSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills, Policy& policy);
+
+  // --- the world of the current trial (owned here; replaced per trial and by a ring bump) ---
+  void setWorld(std::unique_ptr<sim::World> world);
+  sim::World& world() { return *world_; }
+  /// Trial time (s): continues across world rebuilds within a trial.
+  double now() const { return time_offset_s_ + world_->time_s(); }
+  /// Run time (s) for the sensor-drift profile: all simulated time of the run so far.
+  double runTime() const { return run_time_offset_s_ + now(); }
+  void beginTrial(TrialRecord* record);
+  /// Adds the trial's simulated time to the run clock (call once per finished trial or calibration).
+  void endTrial();
+
+  /// One physics step: the motion's set point to the flange, Bullet step, sensor sample (+ drift),
+  /// settle-window averaging. Allocation-free.
+  void physicsStep();
+  long long steps() const { return steps_; }
+
+  // --- motions (all of the peg tip, world frame) ---
+  double ringTopZ() const { return ring_top_z_m_; }
+  Eigen::Vector3d approachPoint(const Eigen::Vector2d& xy) const;
+  Eigen::Vector3d tipPosition() const;
+  void startTransfer();  ///< to the approach point above target()
+  void startRetract();   ///< straight up to approach height at the current point
+  void startDescent();   ///< guarded descent at target(); resets the sensing of the attempt
+  /// Where the descent stands at this BT tick; a concluded descent has a decision wrench.
+  DescentState updateDescent();
+  bool motionFinished() const { return motion_.finished(); }
+  void stopMotion() { motion_.stop(); }
+  bool atApproachPoint() const;
+
+  // --- the attempt's decision and bookkeeping ---
+  const Eigen::Vector2d& target() const { return target_xy_m_; }
+  void setTarget(const Eigen::Vector2d& xy) { target_xy_m_ = xy; }
+  const Wrench& decisionWrench() const { return decision_wrench_; }
+  bool decisionContact() const { return decision_contact_; }
+  /// Records the concluded attempt (force decision and ground truth); returns the force decision.
+  bool concludeAttempt();
+  bool lastAttemptSucceeded() const { return last_success_; }
+  int attempts() const { return static_cast<int>(observations_.size()); }
+  const std::vector<AttemptObservation>& observations() const { return observations_; }
+  /// Asks the policy for the next point after the last (failed) attempt and makes it the target.
+  void realign();
+
+  void setSuccessWrench(const Wrench& f_d) { success_wrench_ = f_d; }
+  const Wrench& successWrench() const { return success_wrench_; }
+  const ExperimentSpec& spec() const { return spec_; }
+  const sim::WorldSpec& worldSpec() const { return world_spec_; }
+  Policy& policy() { return policy_; }
+  TrialRecord* record() { return record_; }
+
+ private:
+  Eigen::Vector3d flangeFromTip(const Eigen::Vector3d& tip) const;
+  Wrench readSensor() const;
+
+  const ExperimentSpec& spec_;
+  const sim::WorldSpec& world_spec_;
+  const Skills& skills_;
+  Policy& policy_;
+  std::unique_ptr<sim::World> world_;
+  double time_offset_s_ = 0;
+  double run_time_offset_s_ = 0;
+  long long steps_ = 0;
+  double ring_top_z_m_ = 0;
+  Eigen::Vector3d tip_offset_m_ = Eigen::Vector3d::Zero();  ///< flange origin to tip, flange frame
+  Eigen::Matrix<double, 6, 1> drift_per_s_ = Eigen::Matrix<double, 6, 1>::Zero();
+
+  GuardedMotion motion_;
+  Eigen::Vector2d target_xy_m_ = Eigen::Vector2d::Zero();
+  Wrench wrench_ = Wrench::Zero();  ///< latest sensor sample as the robot reads it
+  // sensing of the current descent
+  double descent_start_s_ = 0;
+  double contact_time_s_ = -1;
+  double motion_end_s_ = -1;
+  Wrench average_sum_ = Wrench::Zero();
+  int average_count_ = 0;
+  Wrench decision_wrench_ = Wrench::Zero();
+  bool decision_contact_ = false;
+  DescentState descent_ = DescentState::Running;
+
+  Wrench success_wrench_ = Wrench::Zero();
+  bool last_success_ = false;
+  std::vector<AttemptObservation> observations_;
+  TrialRecord* record_ = nullptr;
+};
+
+}  // namespace tasks::peg_ring

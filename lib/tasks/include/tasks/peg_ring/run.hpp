@@ -1,0 +1,41 @@
+#pragma once
+// One run of the peg-ring experiment: one seed, one sweep point. Setup (the paper's initialization):
+// f_d from an insertion at the ring's true centre, then K calibration probes at 2 mm from it, each in a
+// fresh world, label = the vector back to the centre. Then totalInsertions() trials, each in a fresh world:
+// the initial point is drawn in the 1–5 mm annulus around the true centre, the tree is ticked from the root
+// at bt_rate_hz while the world steps at its dt, until the force says "inserted" or the budget is spent.
+//
+// Determinism: every random draw derives from the run's seed through splitmix64 (the trial's world, the
+// trial's initial offset, the policy's weights), so a run's records depend on nothing but its inputs.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/records.hpp"
+
+namespace tasks::peg_ring {
+
+struct RunCallbacks {
+  std::function<void(const RunHeader&)> on_header;
+  std::function<void(const TrialRecord&)> on_trial;
+};
+
+struct RunTotals {
+  long long steps = 0;
+  double sim_time_s = 0;
+};
+
+/// Runs calibration and every trial, handing each record to the callbacks as soon as it is complete.
+/// Throws common::InputError for bad task input (unreadable skill, tree, world); physics blow-ups are
+/// recorded as the trial's error and the run goes on.
+RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
+                     const RunCallbacks& callbacks);
+
+/// splitmix64 of (seed, stream): decorrelated sub-seeds of one run seed.
+std::uint64_t subSeed(std::uint64_t seed, std::uint64_t stream);
+
+/// A point uniform in the annulus [r_min, r_max] ("area" density) or with uniform radius ("radius").
+Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed);
+
+}  // namespace tasks::peg_ring

@@ -1,0 +1,173 @@
+#include "tasks/peg_ring/context.hpp"
+
+#include <stdexcept>
+
+#include "tasks/peg_ring/sensing.hpp"
+
+namespace tasks::peg_ring {
+
+PegRingContext::PegRingContext(const ExperimentSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills,
+                               Policy& policy)
+    : spec_(spec), world_spec_(world_spec), skills_(skills), policy_(policy) {
+  if (!world_spec.ring) throw std::invalid_argument("peg-ring task: the world has no ring");
+  ring_top_z_m_ = sim::nominalRingPose(world_spec).translation().z();
+  for (const auto& d : spec.disturbances)
+    if (d.type == DisturbanceSpec::Type::SensorDrift) drift_per_s_ += d.rate_per_s;
+  observations_.reserve(static_cast<std::size_t>(spec.trials.max_attempts) + 1);
+}
+
+void PegRingContext::setWorld(std::unique_ptr<sim::World> world) {
+  if (world_) time_offset_s_ += world_->time_s();
+  world_ = std::move(world);
+  tip_offset_m_ = world_->flangeToToolTip().translation();
+  wrench_ = readSensor();
+}
+
+void PegRingContext::beginTrial(TrialRecord* record) {
+  record_ = record;
+  observations_.clear();
+  last_success_ = false;
+  motion_.stop();
+  descent_ = DescentState::Running;
+}
+
+void PegRingContext::endTrial() {
+  run_time_offset_s_ += now();
+  time_offset_s_ = -world_->time_s();  // the next trial's clock starts at 0 (a new world follows)
+}
+
+Eigen::Vector3d PegRingContext::flangeFromTip(const Eigen::Vector3d& tip) const { return tip - tip_offset_m_; }
+
+Wrench PegRingContext::readSensor() const {
+  Wrench w = world_->sensorWrench();
+  if (!drift_per_s_.isZero()) w += drift_per_s_ * runTime();
+  return w;
+}
+
+void PegRingContext::physicsStep() {
+  const double dt = world_spec_.dt_s;
+  if (motion_.active()) {
+    const Eigen::Vector3d tip = motion_.step(dt, forceMagnitude(wrench_));
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // tool pointing down
+    pose.translation() = flangeFromTip(tip);
+    world_->commandFlangePose(pose);
+  }
+  world_->step();
+  ++steps_;
+  wrench_ = readSensor();
+  if (descent_ != DescentState::Running) return;
+  const double t = now();
+  if (contact_time_s_ < 0 && motion_.guardTripped()) {
+    contact_time_s_ = t;
+    // Press with a defined force where the contact is, instead of the tracking lag of the motion.
+    Eigen::Vector3d press = motion_.setPoint();
+    press.z() = tipPosition().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
+    motion_.holdAt(press);
+  }
+  if (motion_end_s_ < 0 && contact_time_s_ < 0 && motion_.finished()) motion_end_s_ = t;
+  const double hold = contact_time_s_ >= 0 ? contact_time_s_ : motion_end_s_;
+  if (hold >= 0 && t >= hold + 0.5 * spec_.motion.settle_s) {
+    average_sum_ += wrench_;
+    ++average_count_;
+  }
+}
+
+Eigen::Vector3d PegRingContext::approachPoint(const Eigen::Vector2d& xy) const {
+  return {xy.x(), xy.y(), ring_top_z_m_ + spec_.motion.approach_height_m};
+}
+
+Eigen::Vector3d PegRingContext::tipPosition() const { return world_->toolTipPose().translation(); }
+
+void PegRingContext::startTransfer() {
+  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  motion_.start(skills_.transfer, from, approachPoint(target_xy_m_), spec_.motion.transfer_duration_s,
+                world_spec_.dt_s, spec_.motion.transfer_shape_scale);
+}
+
+void PegRingContext::startRetract() {
+  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  motion_.start(skills_.retract, from, approachPoint(from.head<2>()), spec_.motion.retract_duration_s,
+                world_spec_.dt_s, spec_.motion.retract_shape_scale);
+}
+
+void PegRingContext::startDescent() {
+  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
+  motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,
+                spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n);
+  descent_start_s_ = now();
+  contact_time_s_ = motion_end_s_ = -1;
+  average_sum_.setZero();
+  average_count_ = 0;
+  decision_contact_ = false;
+  descent_ = DescentState::Running;
+}
+
+DescentState PegRingContext::updateDescent() {
+  if (descent_ != DescentState::Running) return descent_;
+  const double t = now(), settle = spec_.motion.settle_s;
+  const Wrench average = average_count_ > 0 ? Wrench(average_sum_ / average_count_) : wrench_;
+  if (contact_time_s_ >= 0 && t >= contact_time_s_ + settle) {
+    if (!inContact(average, spec_.sensing)) {
+      // The peg slipped off what it touched (an edge of the hole): keep descending, guarded again.
+      const Eigen::Vector3d from = motion_.setPoint();
+      const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
+      motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,
+                    spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n);
+      contact_time_s_ = motion_end_s_ = -1;
+      average_sum_.setZero();
+      average_count_ = 0;
+      return descent_;
+    }
+    decision_wrench_ = average;
+    decision_contact_ = true;
+    descent_ = DescentState::ConcludedContact;
+  } else if (motion_end_s_ >= 0 && t >= motion_end_s_ + settle) {
+    decision_wrench_ = average;
+    decision_contact_ = inContact(average, spec_.sensing);
+    descent_ = decision_contact_ ? DescentState::ConcludedContact : DescentState::ConcludedNoContact;
+  } else if (t - descent_start_s_ > spec_.motion.attempt_timeout_s) {
+    decision_wrench_ = wrench_;
+    decision_contact_ = inContact(wrench_, spec_.sensing);
+    descent_ = decision_contact_ ? DescentState::ConcludedContact : DescentState::ConcludedNoContact;
+  }
+  return descent_;
+}
+
+bool PegRingContext::atApproachPoint() const {
+  const Eigen::Vector3d tip = tipPosition(), goal = approachPoint(target_xy_m_);
+  return (tip.head<2>() - goal.head<2>()).norm() < 3e-4 && std::abs(tip.z() - goal.z()) < 1e-3;
+}
+
+bool PegRingContext::concludeAttempt() {
+  AttemptRecord a;
+  a.point_m = target_xy_m_;
+  a.wrench = decision_wrench_;
+  a.contact = decision_contact_;
+  a.wrench_distance_n = wrenchDistance(decision_wrench_, success_wrench_, spec_.sensing);
+  a.detected_success = decision_contact_ && a.wrench_distance_n < spec_.sensing.success_threshold_n;
+  const sim::GroundTruth truth = world_->groundTruth();
+  a.inserted = truth.peg_inserted;
+  a.insertion_depth_m = truth.peg_insertion_depth_m;
+  a.ring_center_m = truth.ring_pose.translation().head<2>();
+  a.end_time_s = now();
+  if (const auto p = policy_.predictCorrection(decision_wrench_)) {
+    a.has_prediction = true;
+    a.prediction_m = *p;
+  }
+  observations_.push_back({target_xy_m_, decision_wrench_});
+  last_success_ = a.detected_success;
+  if (record_) record_->attempt_log.push_back(a);
+  return last_success_;
+}
+
+void PegRingContext::realign() {
+  const Eigen::Vector2d next = policy_.nextPoint(observations_.back(), attempts());
+  if (record_ && !record_->attempt_log.empty()) {
+    record_->attempt_log.back().has_next = true;
+    record_->attempt_log.back().next_point_m = next;
+  }
+  target_xy_m_ = next;
+}
+
+}  // namespace tasks::peg_ring

@@ -1,0 +1,33 @@
+#include "tasks/peg_ring/guarded_motion.hpp"
+
+namespace tasks::peg_ring {
+
+void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& start_tip_m,
+                          const Eigen::Vector3d& goal_tip_m, double duration_s, double dt_s, const Eigen::Vector2d& shape_scale,
+                          double guard_force_n) {
+  dmp::RolloutOptions o;
+  o.start = Eigen::VectorXd(start_tip_m);
+  o.goal = Eigen::VectorXd(goal_tip_m);
+  o.tau_s = duration_s;
+  o.dt_s = dt_s;
+  o.scale_b = shape_scale.x();
+  o.scale_c = shape_scale.y();
+  rollout_.emplace(skill, o);
+  set_point_m_ = start_tip_m;
+  guard_force_n_ = guard_force_n;
+  guard_tripped_ = false;
+  held_ = false;
+  active_ = true;
+}
+
+Eigen::Vector3d GuardedMotion::step(double dt_s, double force_n) {
+  if (!active_) return set_point_m_;
+  if (guard_force_n_ > 0 && force_n > guard_force_n_) guard_tripped_ = true;
+  if (!guard_tripped_ && !held_ && !rollout_->done()) {
+    rollout_->step(dt_s);
+    set_point_m_ = rollout_->position().head<3>();
+  }
+  return set_point_m_;
+}
+
+}  // namespace tasks::peg_ring

@@ -1,0 +1,186 @@
+#include "tasks/peg_ring/run.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "bt/factory.hpp"
+#include "dmp/skill_file.hpp"
+#include "sim/world.hpp"
+#include "tasks/peg_ring/context.hpp"
+#include "tasks/peg_ring/nodes.hpp"
+
+namespace tasks::peg_ring {
+namespace {
+
+constexpr std::uint64_t kPolicyStream = 1, kCalibrationStream = 2, kTrialWorldStream = 1000000,
+                        kTrialOffsetStream = 2000000;
+
+int stepsPerTick(const ExperimentSpec& spec, const sim::WorldSpec& world) {
+  const double ratio = 1.0 / (spec.bt_rate_hz * world.dt_s);
+  const long r = std::lround(ratio);
+  if (r < 1 || std::abs(ratio - static_cast<double>(r)) > 1e-6 * ratio)
+    throw common::InputError({spec.path, 0, 0, "bt_rate_hz"},
+                             "the BT period must be a whole number of physics steps (dt_s = " +
+                                 std::to_string(world.dt_s) + ")");
+  return static_cast<int>(r);
+}
+
+Eigen::Isometry3d flangeAbove(PegRingContext& ctx, const Eigen::Vector2d& xy) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = ctx.approachPoint(xy) - ctx.world().flangeToToolTip().translation();
+  return pose;
+}
+
+// One guarded descent at `xy` in a fresh world, outside the tree: the calibration's measurement.
+Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec, std::uint64_t world_seed,
+                          const Eigen::Vector2d& xy, int steps_per_tick, RunHeader& header) {
+  ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
+  ctx.beginTrial(nullptr);
+  ctx.world().resetFlange(flangeAbove(ctx, xy));
+  ctx.setTarget(xy);
+  ctx.startDescent();
+  const long long steps0 = ctx.steps();
+  while (ctx.updateDescent() == DescentState::Running)
+    for (int s = 0; s < steps_per_tick; ++s) ctx.physicsStep();
+  ctx.stopMotion();
+  header.calibration_steps += ctx.steps() - steps0;
+  header.calibration_sim_time_s += ctx.now();
+  ctx.endTrial();
+  return ctx.decisionWrench();
+}
+
+Eigen::Vector2d trueCentre(sim::World& world) { return world.groundTruth().ring_pose.translation().head<2>(); }
+
+void applyDisturbances(PegRingContext& ctx, const ExperimentSpec& spec, const sim::WorldSpec& world_spec,
+                       std::uint64_t world_seed, int insertion, int attempt, TrialRecord& rec) {
+  for (const auto& d : spec.disturbances) {
+    if (d.type == DisturbanceSpec::Type::SensorDrift) continue;  // continuous, applied by the context
+    if (insertion < d.first || (insertion - d.first) % d.every != 0 || attempt != d.attempt) continue;
+    if (d.type == DisturbanceSpec::Type::FlangePush) {
+      sim::Disturbance push;
+      push.start_s = ctx.world().time_s() + d.start_s;
+      push.duration_s = d.duration_s;
+      push.force_n = d.force_n;
+      ctx.world().addDisturbance(push);
+      rec.disturbances.push_back({"flange_push", attempt, ctx.now() + d.start_s, d.force_n});
+    } else {
+      // The ring is knocked while the peg is up: rebuild the scene with the ring displaced and the flange
+      // where it was. (lib/sim has no API to move a body of a live world; at rest the two are the same.)
+      sim::WorldSpec bumped = world_spec;
+      bumped.ring->position_m += d.displacement_m.head<2>();
+      const Eigen::Isometry3d flange = ctx.world().flangePose();
+      ctx.setWorld(std::make_unique<sim::World>(bumped, world_seed));
+      ctx.world().resetFlange(flange);
+      rec.disturbances.push_back({"ring_bump", attempt, ctx.now(), d.displacement_m});
+    }
+  }
+}
+
+}  // namespace
+
+std::uint64_t subSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + stream + 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double a = spec.min_radius_m, b = spec.max_radius_m;
+  const double r = spec.density == "radius" ? a + (b - a) * u(rng) : std::sqrt(a * a + (b * b - a * a) * u(rng));
+  const double th = 2 * M_PI * u(rng);
+  return r * Eigen::Vector2d(std::cos(th), std::sin(th));
+}
+
+RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
+                     const RunCallbacks& callbacks) {
+  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
+  const int steps_per_tick = stepsPerTick(spec, world_spec);
+  Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")), dmp::readSkillFile(spec.skill_paths.at("descend")),
+                dmp::readSkillFile(spec.skill_paths.at("retract"))};
+  auto policy = makePolicy(spec.policy, subSeed(seed, kPolicyStream));
+  PegRingContext ctx(spec, world_spec, skills, *policy);
+  bt::Factory factory;
+  registerPegRingNodes(factory, &ctx);
+  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
+  tree.setClock([&ctx] { return ctx.now(); });
+
+  RunHeader header;
+  header.experiment = spec.name;
+  header.group = group;
+  header.seed = seed;
+  header.run_id = runId(group, seed);
+  header.policy = policyTypeName(spec.policy.type);
+
+  // Setup: f_d at the true centre, then the K probes (the paper's Fig. 12 blue points).
+  const std::uint64_t cal_seed = subSeed(seed, kCalibrationStream);
+  const Eigen::Vector2d centre = trueCentre(*std::make_unique<sim::World>(world_spec, cal_seed));
+  header.success_wrench = calibrationDescent(ctx, world_spec, cal_seed, centre, steps_per_tick, header);
+  ctx.setSuccessWrench(header.success_wrench);
+  std::vector<LabelledSample> samples;
+  const int K = spec.policy.calibration_directions;
+  for (int k = 0; k < K; ++k) {
+    const double a = 2 * M_PI * k / K;
+    const Eigen::Vector2d offset = spec.policy.calibration_radius_m * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Wrench w = calibrationDescent(ctx, world_spec, cal_seed, centre + offset, steps_per_tick, header);
+    header.calibration.push_back({offset, w});
+    samples.push_back({w, -offset});
+  }
+  policy->calibrate(samples);
+  if (callbacks.on_header) callbacks.on_header(header);
+
+  RunTotals totals{header.calibration_steps, header.calibration_sim_time_s};
+  const int budget = spec.trials.max_attempts;
+  const double time_limit_s = budget * spec.motion.attempt_timeout_s;
+  for (int i = 0; i < spec.totalInsertions(); ++i) {
+    TrialRecord rec;
+    rec.insertion = i;
+    const std::uint64_t world_seed = subSeed(seed, kTrialWorldStream + static_cast<std::uint64_t>(i));
+    const long long steps0 = ctx.steps();
+    ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
+    ctx.beginTrial(&rec);
+    tree.haltTree();
+    try {
+      rec.ring_center_m = trueCentre(ctx.world());
+      rec.start_point_m = rec.ring_center_m +
+          sampleInitialOffset(spec.trials.initial_offset, subSeed(seed, kTrialOffsetStream + static_cast<std::uint64_t>(i)));
+      ctx.world().resetFlange(flangeAbove(ctx, rec.start_point_m));
+      ctx.setTarget(rec.start_point_m);
+      policy->beginInsertion(rec.start_point_m);
+      bool attempt_starting = true;
+      while (true) {
+        if (attempt_starting) applyDisturbances(ctx, spec, world_spec, world_seed, i, ctx.attempts() + 1, rec);
+        const bt::Status status = tree.tickOnce();
+        if (status == bt::Status::Success) {
+          rec.success = true;
+          break;
+        }
+        attempt_starting = status == bt::Status::Failure;
+        if (attempt_starting && ctx.attempts() >= budget) break;
+        if (ctx.now() > time_limit_s) {
+          rec.error = "trial exceeded max_attempts * attempt_timeout_s of simulated time";
+          break;
+        }
+        for (int s = 0; s < steps_per_tick; ++s) ctx.physicsStep();
+      }
+      rec.inserted = ctx.world().groundTruth().peg_inserted;
+      policy->endInsertion(ctx.observations(), rec.success);
+    } catch (const sim::PhysicsError& e) {
+      rec.error = e.what();
+      tree.haltTree();
+    }
+    rec.attempts = rec.success ? ctx.attempts() : budget;
+    rec.model_samples = policy->modelSamples();
+    rec.steps = ctx.steps() - steps0;
+    rec.sim_time_s = ctx.now();
+    ctx.endTrial();
+    totals.steps += rec.steps;
+    totals.sim_time_s += rec.sim_time_s;
+    if (callbacks.on_trial) callbacks.on_trial(rec);
+  }
+  return totals;
+}
+
+}  // namespace tasks::peg_ring
