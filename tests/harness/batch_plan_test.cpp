@@ -59,7 +59,8 @@ TEST_CASE("planning is deterministic and --seeds replaces the file's seeds") {
     CHECK(a.runs[i].seed == 5 + i % 4);
   }
   CHECK(planOf(dir, "").groups.size() == 1);
-  CHECK(planOf(dir, "").groups[0].name.empty());
+  CHECK(planOf(dir, "").groups[0].name == "spiral");  // no sweep: the group is named after the policy
+  CHECK(planOf(dir, "").runs[0].run_id == "spiral-seed1");
 }
 
 TEST_CASE("a bad sweep value is an input error before anything runs") {

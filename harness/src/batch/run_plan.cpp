@@ -42,6 +42,8 @@ BatchPlan makePlan(const tasks::ExperimentSource& source, const std::vector<std:
   for (const auto& point : tasks::expandSweep(plan.base)) {
     RunGroup group{point.name, point.assignments,
                    point.assignments.empty() ? plan.base : tasks::specForPoint(source, point)};
+    // Without a sweep the one group is named after its policy, the column header of table.md.
+    if (group.name.empty()) group.name = tasks::policyTypeName(group.spec.policy.type);
     const std::size_t g = plan.groups.size();
     for (const std::uint64_t seed : seeds) {
       PlannedRun run;

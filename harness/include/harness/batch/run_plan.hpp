@@ -15,7 +15,7 @@ namespace harness::batch {
 
 /// One sweep point: the experiment with the point's assignments applied (validated).
 struct RunGroup {
-  std::string name;                      ///< "" without a sweep
+  std::string name;                      ///< the sweep point's name; the policy's name without a sweep
   std::vector<std::string> assignments;  ///< as --set strings
   tasks::ExperimentSpec spec;
 };
