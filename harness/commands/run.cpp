@@ -1,8 +1,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "../src/batch_runner.hpp"
+#include "harness/batch/batch_runner.hpp"
+#include "harness/batch/peg_ring_run.hpp"
 #include "../src/result_dir.hpp"
 #include "harness/commands.hpp"
 #include "tasks/peg_ring/summary.hpp"
@@ -28,22 +31,23 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--shard", opt->shard, "Run shard K/N of the runs");
   cmd->add_flag("--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt] {
-    if (opt->resume) throw NotImplemented("run --resume");
-    if (!opt->shard.empty()) throw NotImplemented("run --shard");
-    if (tasks::wiping::isWipingExperimentFile(opt->experiment))
+    if (tasks::wiping::isWipingExperimentFile(opt->experiment)) {
+      if (opt->resume) throw NotImplemented("run --resume (wiping)");
+      if (!opt->shard.empty()) throw NotImplemented("run --shard (wiping)");
       return tasks::wiping::runWipingCommand({opt->experiment, opt->out_dir, opt->seeds, opt->sets, opt->quiet});
-    BatchOptions b;
-    b.experiment = opt->experiment;
-    b.out_dir = opt->out_dir;
-    b.sets = opt->sets;
-    b.seeds = opt->seeds;
-    b.jobs = opt->jobs;
-    b.quiet = opt->quiet;
-    const BatchResult r = runBatch(b);
-    std::cout << tasks::peg_ring::tableMarkdown(readSummary(r.out_dir), true) << '\n';
-    std::printf("%d runs -> %s\nwall time %.1f s, simulated time %.1f s (real-time factor %.1f), %lld steps, %.0f steps/s\n",
-                r.runs, r.out_dir.c_str(), r.wall_s, r.sim_time_s, r.sim_time_s / std::max(1e-9, r.wall_s), r.steps,
-                static_cast<double>(r.steps) / std::max(1e-9, r.wall_s));
+    }
+    // Peg-ring batches: harness/src/batch (plan, --jobs pool, --resume, --shard, progress, errors).
+    batch::BatchOptions b{opt->experiment, opt->sets, opt->out_dir, opt->seeds, opt->shard,
+                          opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+                          opt->resume, opt->quiet};
+    const batch::BatchReport r = batch::runBatch(b, batch::pegRingRunFunction(), std::cerr);
+    std::cout << tasks::peg_ring::tableMarkdown(r.summary, true) << '\n';
+    std::printf("%zu runs (%zu now, %zu kept by --resume, %zu failed), %lld trial errors\n"
+                "wall time %.1f s, simulated time %.1f s (real-time factor %.1f), %lld steps, %.0f steps/s\n",
+                r.runs_total, r.runs_executed, r.runs_resumed, r.runs_failed,
+                r.summary.at("errors").at("trials").get<long long>(), r.wall_time_s, r.sim_time_executed_s,
+                r.sim_time_executed_s / std::max(1e-9, r.wall_time_s), r.steps_executed,
+                static_cast<double>(r.steps_executed) / std::max(1e-9, r.wall_time_s));
   });
 }
 
