@@ -28,6 +28,12 @@ double WipingStats::forceRmsError_n() const {
   return force_samples > 0 ? std::sqrt(force_sq_error_sum / static_cast<double>(force_samples)) : 0.0;
 }
 
+double WipingStats::disturbedForceRmsError_n() const {
+  return disturbed_force_samples > 0
+             ? std::sqrt(disturbed_force_sq_error_sum / static_cast<double>(disturbed_force_samples))
+             : 0.0;
+}
+
 double normalForce_n(const Eigen::Isometry3d& sensor_pose, const sim::Wrench& sensor_wrench) {
   return (sensor_pose.linear() * sensor_wrench.head<3>()).z();
 }
@@ -280,11 +286,11 @@ void WipingController::stepStroke() {
       s.catchup_xy_m *= gap > shrink ? (gap - shrink) / gap : 0.0;
       s.reference_xy_m = s.rollout.position().head<2>() + s.catchup_xy_m;
       const double true_n = trueNormalForce_n();
-      stats_.force_max_n = std::max(stats_.force_max_n, true_n);
+      if (!disturbed_) stats_.force_max_n = std::max(stats_.force_max_n, true_n);
       if (world_->time_s() - s.contact_s >= setup_.force.settle_s) {
         const double e = true_n - setup_.force.contact_force_n;
-        stats_.force_sq_error_sum += e * e;
-        ++stats_.force_samples;
+        (disturbed_ ? stats_.disturbed_force_sq_error_sum : stats_.force_sq_error_sum) += e * e;
+        ++(disturbed_ ? stats_.disturbed_force_samples : stats_.force_samples);
       }
       if (s.rollout.done()) {
         s.phase = Stroke::Phase::done;

@@ -42,7 +42,7 @@ bool plotWipingRun(const std::string& out_dir, const WipingRunResult& result, co
                                                     (result.success ? "table clean" : "NOT clean") + ", " +
                                                     std::to_string(result.stats.strokes_completed) + " strokes, " +
                                                     std::to_string(result.stats.recoveries.size()) + " recoveries")
-     << "\n"
+     << " noenhanced\n"
      << "set key top left\n"
      << "set title '(a) pad path: skill 1 grey, skill 2 yellow, skill 3 blue, disturbance red'\n"
      << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate\nset view 58, 35\nset ticslevel 0\n"

@@ -85,6 +85,7 @@ common::Json resultToJson(const WipingRunResult& r) {
           {"force_rms_error_n", s.forceRmsError_n()},
           {"force_max_n", s.force_max_n},
           {"force_samples", s.force_samples},
+          {"force_rms_error_while_dragged_n", s.disturbedForceRmsError_n()},
           {"max_deviation_m", s.max_deviation_m},
           {"recoveries", static_cast<int>(s.recoveries.size())},
           {"recovery_times_s", times},

@@ -113,6 +113,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   auto advance = [&](double t_next_s) {
     while (world.time_s() < t_next_s - 0.5 * dt) {
       drags.poll(controller, world, result.disturbances);
+      controller.setDisturbed(disturbed(world.time_s()));
       controller.step();
       world.step();
       if (world.time_s() + 1e-12 >= next_sample_s) {

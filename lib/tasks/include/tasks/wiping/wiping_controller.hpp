@@ -40,12 +40,15 @@ struct WipingStats {
   int skill_starts[3] = {0, 0, 0};  ///< skill 1, 2, 3 executions started by the tree
   int skill2_replans = 0;
   int strokes_started = 0, strokes_completed = 0;
-  double force_sq_error_sum = 0;  ///< over pressing samples after the settle time
+  double force_sq_error_sum = 0;  ///< over pressing samples after the settle time, no hand on the flange
   long long force_samples = 0;
+  double disturbed_force_sq_error_sum = 0;  ///< the same while a hand drags the flange (reported apart)
+  long long disturbed_force_samples = 0;
   double force_max_n = 0;          ///< largest true normal force during strokes (contact transients included)
   double max_deviation_m = 0;      ///< largest track deviation while a recovery was open
   std::vector<RecoveryRecord> recoveries;
   double forceRmsError_n() const;
+  double disturbedForceRmsError_n() const;
 };
 
 /// Static inputs of a controller.
@@ -85,6 +88,8 @@ class WipingController {
   void pauseStroke();
   /// Stops any motion and holds the current pose (also ends a halted displacement skill).
   void hold();
+  /// The runner says whether a hand is on the flange now: force samples then count apart.
+  void setDisturbed(bool disturbed) noexcept { disturbed_ = disturbed; }
 
   SkillStatus moveStatus() const noexcept { return move_status_; }
   SkillStatus strokeStatus() const noexcept { return stroke_status_; }
@@ -120,6 +125,7 @@ class WipingController {
   SkillStatus move_status_ = SkillStatus::Idle;
   SkillStatus stroke_status_ = SkillStatus::Idle;
   int active_skill_ = 0;
+  bool disturbed_ = false;
   std::optional<std::size_t> open_recovery_;
   WipingStats stats_;
 };
