@@ -2,9 +2,9 @@
 # One experiment batch as a Slurm job array: array task K of N runs `harness run --shard K/N`.
 # Afterwards, join the shards with `harness merge` (scripts/slurm-smoke does both, on a one-node Slurm).
 #
-#   sbatch --array=1-N \
-#     --export=ALL,HARNESS=/path/to/harness,EXPERIMENT=/path/to/exp.json,OUT_ROOT=/shared/results/exp \
-#     experiments/slurm/batch-array.sbatch
+#   HARNESS=/path/to/harness EXPERIMENT=/path/to/exp.json OUT_ROOT=/shared/results/exp \
+#     sbatch --array=1-N --export=ALL experiments/slurm/batch-array.sbatch
+#   (pass values through the environment: --export=VAR=value splits at commas, as in "[0,1]")
 #   # when all tasks are done:
 #   harness merge "$OUT_ROOT"/shard-*-of-N --out "$OUT_ROOT"/merged
 #

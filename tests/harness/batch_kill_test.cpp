@@ -1,0 +1,83 @@
+// The real thing: `harness run` of the peg-ring task killed with SIGKILL mid-way, then `--resume`, must
+// leave the summary.json and run logs of an uninterrupted run, byte for byte.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using test_support::readAll;
+
+namespace {
+
+// Small and quick: spiral search (no model), two seeds, two insertions each.
+std::vector<std::string> runArgs(const std::string& out) {
+  return {SKILL_HARNESS_EXE, "run", std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json", "--out", out,
+          "--seeds", "1..2", "--jobs", "2", "--quiet", "--set", "trials.insertions=2", "--set",
+          "table.checkpoints=[0,1]", "--set", "table.window=1", "--set", "policy.type=spiral"};
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::freopen("/dev/null", "w", stdout);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int waitExit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+long long trialLines(const std::string& runs_dir) {
+  long long n = 0;
+  if (!fs::is_directory(runs_dir)) return 0;
+  for (const auto& e : fs::directory_iterator(runs_dir)) {
+    const std::string text = readAll(e.path().string());
+    n += std::count(text.begin(), text.end(), '\n') - 1;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("harness run killed with SIGKILL then resumed equals an uninterrupted run") {
+  test_support::TempDir dir;
+  const std::string ref = dir.file("reference"), killed = dir.file("killed");
+  REQUIRE(waitExit(spawn(runArgs(ref))) == 0);
+  // Kill once at least one trial is logged but the batch is not finished (4 trials in all).
+  const pid_t child = spawn(runArgs(killed));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (trialLines(killed + "/runs") < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(child, SIGKILL);
+  CHECK(waitExit(child) == -SIGKILL);
+  CHECK_FALSE(fs::exists(killed + "/summary.json"));
+  // A plain run refuses the used directory; --resume finishes it.
+  CHECK(test_support::runCommand("'" + std::string(SKILL_HARNESS_EXE) + "' run '" + SKILL_SOURCE_DIR +
+                                 "/experiments/peg_ring.json' --out '" + killed + "' --quiet")
+            .exit_code == 2);
+  auto resume = runArgs(killed);
+  resume.push_back("--resume");
+  REQUIRE(waitExit(spawn(resume)) == 0);
+  CHECK(readAll(killed + "/summary.json") == readAll(ref + "/summary.json"));
+  for (const auto& e : fs::directory_iterator(ref + "/runs")) {
+    INFO(e.path().filename());
+    CHECK(readAll(killed + "/runs/" + e.path().filename().string()) == readAll(e.path().string()));
+  }
+}
