@@ -168,3 +168,17 @@ TEST_CASE("failed trials and failed runs are recorded and counted and the batch 
   CHECK(again.runs_executed == 0);
   CHECK(readAll(dir.file("out/summary.json")) == before);
 }
+
+TEST_CASE("a run that crashes fails alone and the batch goes on") {
+  test_support::TempDir dir;
+  const auto exp = batch_test::writeExperiment(dir, kSweep);
+  FakeRun crashing;
+  crashing.crash_in_group = "policy.type=spiral";
+  const auto report = run(exp, dir.file("out"), 2, crashing);
+  CHECK(report.runs_failed == 3);
+  const auto& s = report.summary;
+  REQUIRE(s.at("failed_runs").size() == 3);
+  CHECK_THAT(s.at("failed_runs")[0].at("error").get<std::string>(), Catch::Matchers::Contains("signal 11"));
+  CHECK(s.at("groups")[0].at("trials") == 3);   // the crashing runs keep their first trial
+  CHECK(s.at("groups")[1].at("trials") == 3 * tasks::loadExperimentSpec(exp).totalInsertions());  // whole
+}

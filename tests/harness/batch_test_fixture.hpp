@@ -3,6 +3,7 @@
 // real run logs (tasks::peg_ring::RunLogWriter) with contents drawn from the run's seed and group, so the
 // batch machinery (plan, pool, resume, shards, merge, summary) is exercised without the physics.
 #include <chrono>
+#include <csignal>
 #include <random>
 #include <string>
 #include <thread>
@@ -32,6 +33,7 @@ inline std::string writeExperiment(const test_support::TempDir& dir, const std::
 struct FakeRun {
   int fail_insertion = -1;
   std::string throw_in_group = "\x01";  ///< group whose runs throw after one trial
+  std::string crash_in_group = "\x01";  ///< group whose runs die of SIGSEGV after one trial
   std::chrono::milliseconds trial_sleep{0};
 
   void operator()(const harness::batch::RunContext& ctx) const {
@@ -50,6 +52,7 @@ struct FakeRun {
     log.write(h);
     for (int i = 0; i < ctx.run.trials; ++i) {
       if (ctx.group.name == throw_in_group && i == 1) throw std::runtime_error("physics blew up in calibration");
+      if (ctx.group.name == crash_in_group && i == 1) std::raise(SIGSEGV);
       TrialRecord t;
       t.insertion = i;
       t.attempts = 1 + static_cast<int>(rng() % 7);

@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "harness/batch/executor.hpp"
+#include "harness/batch/isolated_run.hpp"
 #include "harness/batch/manifest.hpp"
 #include "harness/batch/progress.hpp"
 #include "harness/batch/result_writer.hpp"
@@ -128,7 +129,8 @@ BatchReport runBatch(const BatchOptions& o, const RunFunction& run_one, std::ost
     const RunContext ctx{plan.groups.at(run.group), run, runLogPath(opts.out_dir, run),
                          [&](const tasks::peg_ring::TrialRecord& t) { progress.trialDone(!t.error.empty()); }};
     try {
-      run_one(ctx);
+      if (opts.isolate_runs) runIsolated(run_one, ctx);
+      else run_one(ctx);
       wall[i] = secondsSince(r0);
       progress.runDone(false);
     } catch (const common::InputError& e) {

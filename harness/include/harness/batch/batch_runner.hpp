@@ -31,6 +31,8 @@ struct BatchOptions {
   int jobs = 1;
   bool resume = false;
   bool quiet = false;  ///< no progress line (it is also off when stderr is not a terminal)
+  /// Each run in its own child process (isolated_run.hpp): a crash fails that run only.
+  bool isolate_runs = true;
 };
 
 /// What a run function gets: its group's spec, its seed and run id, where to log, and whom to tell.
