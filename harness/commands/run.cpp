@@ -3,7 +3,6 @@
 #include <memory>
 #include <thread>
 
-#include "../src/batch_runner.hpp"
 #include "harness/batch/batch_runner.hpp"
 #include "harness/batch/peg_ring_run.hpp"
 #include "../src/result_dir.hpp"

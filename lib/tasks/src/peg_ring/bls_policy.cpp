@@ -43,7 +43,9 @@ void BlsPolicy::calibrate(const std::vector<LabelledSample>& samples) {
 }
 
 Eigen::Vector2d BlsPolicy::nextPoint(const AttemptObservation& failed, int) {
-  return failed.point_m + clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
+  const Eigen::Vector2d next =
+      failed.point_m + clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
+  return start_m_ + clipCorrection(next - start_m_, spec_.search_radius_m);
 }
 
 void BlsPolicy::endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) {
