@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -52,19 +53,27 @@ void writeAll(int fd, const std::string& bytes) {
 
 void runIsolated(const RunFunction& run_one, const RunContext& ctx) {
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
+  pid_t pid = -1;
+  {
+    // The parent's write end must be closed before another worker forks, or that worker's child would
+    // inherit it and hold this pipe open (no EOF here until that other run ends). Hence one lock, shared
+    // by all workers, around pipe + fork + close.
+    static std::mutex fork_mutex;
+    const std::lock_guard<std::mutex> lock(fork_mutex);
+    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      childMain(run_one, ctx, fds[1], parent);
+    }
     ::close(fds[1]);
-    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   }
-  if (pid == 0) {
-    ::close(fds[0]);
-    childMain(run_one, ctx, fds[1], parent);
-  }
-  ::close(fds[1]);
   std::string outcome;
   char buf[4096];
   bool in_outcome = false;
