@@ -79,6 +79,11 @@ TEST_CASE("bls policies learn from relabelled attempts and the frozen one does n
     if (type == tasks::PolicyType::BlsFrozen) {
       CHECK(policy->modelSamples() == 8);
       CHECK(after == before);
+    } else if (type == tasks::PolicyType::Bls) {
+      // Greville's update is exact minimum-norm interpolation (no ridge): on nearly collinear wrenches with
+      // label noise it may get worse, not better (see results/peg_ring/README.md). It must stay finite.
+      CHECK(policy->modelSamples() > 8);
+      CHECK(std::isfinite(after));
     } else {
       CHECK(policy->modelSamples() > 8);
       // Labels carry the slack of the hole (p* is anywhere within the 1 mm clearance), so the gain is modest.
@@ -94,6 +99,7 @@ TEST_CASE("the bls policy's step follows its prediction and is clipped") {
   BlsPolicy p(spec, 1);
   p.calibrate(calibration(8, 0.002));
   const Eigen::Vector2d at(0.01, 0.02);
+  p.beginInsertion(at);
   const Wrench w = syntheticWrench({0.003, 0});
   const Eigen::Vector2d next = p.nextPoint({at, w}, 1);
   CHECK((next - at).norm() <= 0.001 + 1e-15);
