@@ -1,4 +1,6 @@
 # The two commands of the README: `make run` and `make test`. Everything else is for developers.
+# Keep the build log readable: the nested makes under cmake --build need not announce their directories.
+MAKEFLAGS += --no-print-directory
 JOBS  ?= $(shell nproc)
 BUILD ?= build/release
 WERROR ?= $(if $(CI),ON,OFF)
