@@ -51,7 +51,16 @@ TEST_CASE("bad world input is rejected with the key path", "[sim][spec]") {
   CHECK_THAT(errorOf({"kind=experiment"}), Catch::Contains("kind"));
   CHECK_THAT(errorOf({"dt_s=-1"}), Catch::Contains("dt_s"));
   CHECK_THAT(errorOf({"impedance.stiffness_n_per_m=[1,-2,3]"}), Catch::Contains("impedance.stiffness_n_per_m"));
+  CHECK_THAT(errorOf({"tool.end_crown_radius_m=0.02"}), Catch::Contains("tool.end_crown_radius_m"));
+  CHECK_THAT(errorOf({"tool.end_crown_radius_m=-1"}), Catch::Contains("tool.end_crown_radius_m"));
   CHECK_THAT(errorOf({"ring.inner_diameter_m=0.04"}), Catch::Equals(""));
+}
+
+TEST_CASE("a peg file without end_crown_radius_m keeps a flat end", "[sim][spec]") {
+  common::Json doc = sim_test::worldJson("peg_ring.json");
+  doc["tool"].erase("end_crown_radius_m");
+  CHECK(sim::parseWorldSpec(doc, "no crown").tool.end_crown_radius_m == 0.0);
+  CHECK(sim_test::pegRing().tool.end_crown_radius_m > 0);
 }
 
 TEST_CASE("world file errors name the file", "[sim][spec]") {

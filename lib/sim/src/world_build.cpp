@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "bullet_convert.hpp"
+#include "crowned_cylinder_shape.hpp"
 #include "world_impl.hpp"
 
 namespace sim {
@@ -147,9 +148,14 @@ void World::Impl::buildFlangeAndTool() {
   double tool_height = 0;
   if (tool_spec.type == ToolType::peg) {
     const double radius = 0.5 * tool_spec.diameter_m;
-    auto* cylinder = shapes.make<btCylinderShapeZ>(btVector3(radius, radius, 0.5 * tool_spec.length_m));
-    cylinder->setMargin(margin);  // the cylinder keeps its outer size; its core shrinks
-    tool_shape = cylinder;
+    if (tool_spec.end_crown_radius_m > 0) {
+      tool_shape = shapes.make<detail::CrownedCylinderShape>(radius, 0.5 * tool_spec.length_m,
+                                                             tool_spec.end_crown_radius_m, margin);
+    } else {
+      auto* cylinder = shapes.make<btCylinderShapeZ>(btVector3(radius, radius, 0.5 * tool_spec.length_m));
+      cylinder->setMargin(margin);  // the cylinder keeps its outer size; its core shrinks
+      tool_shape = cylinder;
+    }
     tool_height = tool_spec.length_m;
   } else if (tool_spec.type == ToolType::sphere) {
     // A sphere's margin is its radius: its surface is exact without setting one.

@@ -65,6 +65,11 @@ ToolSpec parseTool(const JsonReader& r) {
   if (t.type == ToolType::peg) {
     t.diameter_m = r.positive("diameter_m", t.diameter_m);
     t.length_m = r.positive("length_m", t.length_m);
+    t.end_crown_radius_m = r.nonNegative("end_crown_radius_m", t.end_crown_radius_m);
+    const double crown = t.end_crown_radius_m;  // ≥ the diameter: a shallow cap, not a dome
+    if (crown > 0 && crown < t.diameter_m)
+      throw r.error("end_crown_radius_m", "expected 0 (flat) or at least the diameter (" +
+                                              std::to_string(t.diameter_m) + " m), found " + std::to_string(crown));
   } else if (t.type == ToolType::sphere) {
     t.diameter_m = r.positive("diameter_m", t.diameter_m);
   } else {

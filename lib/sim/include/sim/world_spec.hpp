@@ -68,6 +68,9 @@ struct ToolSpec {
   ToolType type = ToolType::peg;
   double diameter_m = 0.038;                      ///< peg; sphere (a probe tip: one contact point)
   double length_m = 0.080;                        ///< peg
+  /// Peg end face: 0 = flat; R > 0 = a spherical cap of radius R (a crowned end, rim r²/(2R) above
+  /// the apex), so the end touches a plane at one point near the axis (see lib/sim/README.md).
+  double end_crown_radius_m = 0.0;
   Eigen::Vector3d size_m{0.10, 0.04, 0.01};       ///< wiper pad (x, y, thickness)
   double mass_kg = 0.2;
   std::string material = "steel";

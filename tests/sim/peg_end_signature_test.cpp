@@ -1,0 +1,114 @@
+// The peg-ring task decides success by the wrench alone (|w − w_centre| < h2, torques over the peg
+// radius), so the simulated peg end must make "inserted and pressed on the table" and "landed on the
+// ring top" give wrenches that do not overlap. With the crowned end of worlds/peg_ring.json the
+// end face touches the table at one point on the axis, and the ring at the point of the hole's edge
+// nearest the axis; these tests check that geometry through the wrench, at the task's press force.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "guarded_press.hpp"
+#include "sim_test_support.hpp"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kPegRadiusM = 0.019;
+
+Eigen::Vector2d direction(int k) {
+  const double a = k * kPi / 4 + 0.1;  // off the polygon's symmetry axes
+  return {std::cos(a), std::sin(a)};
+}
+
+/// Where a single contact force's line of action crosses the plane z = z_m of the sensor frame:
+/// τ = p × F solved for p_x, p_y at p_z = z_m.
+Eigen::Vector2d centreOfPressure(const sim::Wrench& w, double z_m) {
+  const Eigen::Vector3d f = w.head<3>(), t = w.tail<3>();
+  return {(z_m * f.x() - t.y()) / f.z(), (t.x() + z_m * f.y()) / f.z()};
+}
+
+struct Sweep {
+  double max_inserted_n = 0;  ///< max over inserted presses of |w − w_centre|
+  double min_landed_n = 1e9;  ///< min over landed presses
+};
+
+Sweep sweep(const sim::WorldSpec& spec) {
+  const auto centre = sim_test::guardedPress(spec, {0, 0});
+  REQUIRE(centre.inserted);
+  Sweep s;
+  for (const double d : {0.0002, 0.0004, 0.0006, 0.0008, 0.0012, 0.002, 0.003, 0.005, 0.008}) {
+    for (int k = 0; k < 8; ++k) {
+      const auto r = sim_test::guardedPress(spec, d * direction(k));
+      const double distance = sim_test::wrenchDistanceN(r.wrench, centre.wrench, kPegRadiusM);
+      INFO("offset " << d * 1e3 << " mm, direction " << k << ": wrench " << r.wrench.transpose());
+      REQUIRE(r.contact);
+      REQUIRE(r.inserted == (d < 0.001));
+      if (r.inserted) s.max_inserted_n = std::max(s.max_inserted_n, distance);
+      else s.min_landed_n = std::min(s.min_landed_n, distance);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("crowned peg end separates inserted from landed wrenches at the task press force", "[sim][peg_end]") {
+  // Margin: every landed press is at least 2 N (in the task's wrench distance) farther from the
+  // centre calibration than every inserted one. Measured: inserted < 1e-5 N (rigid 0.1 N), landed > 2.4 N.
+  for (const char* model : {"linear", "rigid", "hunt_crossley"}) {
+    const Sweep s = sweep(sim_test::pegRing({std::string("contact.model=") + model}));
+    INFO(model << ": max inserted " << s.max_inserted_n << " N, min landed " << s.min_landed_n << " N");
+    CHECK(s.min_landed_n - s.max_inserted_n > 2.0);
+  }
+}
+
+TEST_CASE("flat peg end does not separate inserted from landed", "[sim][peg_end]") {
+  // The reason the crown exists: a flat face carries its load on a manifold of up to four points
+  // whose centre of pressure wanders, so some inserted presses read farther from the centre
+  // calibration than some landed ones. If Bullet ever resolves flat contacts, this test tells.
+  const Sweep s = sweep(sim_test::pegRing({"tool.end_crown_radius_m=0"}));
+  INFO("max inserted " << s.max_inserted_n << " N, min landed " << s.min_landed_n << " N");
+  CHECK(s.max_inserted_n > s.min_landed_n);
+}
+
+TEST_CASE("crowned peg pressed on the table reads its centre of pressure on the axis", "[sim][peg_end]") {
+  const auto spec = sim_test::pegRing();
+  const double tip_z = -spec.tool.length_m;  // sensor frame: the tip is L below the mount face
+  for (const double d : {0.0, 0.0004, 0.0008}) {
+    for (int k = 0; k < 8; ++k) {
+      const auto r = sim_test::guardedPress(spec, d * direction(k));
+      REQUIRE(r.inserted);
+      INFO("offset " << d * 1e3 << " mm, direction " << k << ": wrench " << r.wrench.transpose());
+      CHECK(r.wrench[2] == Approx(6.0).epsilon(0.05));
+      CHECK(centreOfPressure(r.wrench, tip_z).norm() < 1e-5);  // torque ≈ 0: one contact on the axis
+      CHECK(r.wrench.tail<3>().norm() < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("crowned peg landed on the ring presses at the hole edge nearest its axis", "[sim][peg_end]") {
+  // At offset d along u the crown's lowest point over the ring top is the hole's edge at ρ = 20 mm − d
+  // from the peg axis along u: the wrench's line of action crosses the ring-top plane there, so the
+  // torque is ≈ F_z ρ (u × z), pointing the way the offset does. The crown meets the straight edge of
+  // a ring piece over a patch of half-length sqrt(2 R δ) (≈ 5 mm at R = 0.5 m, δ = 30 µm), which
+  // Bullet carries on a few manifold points: the centre of pressure moves along the edge by up to
+  // 3.3 mm and inwards by up to 2.6 mm (measured over these 24 presses), never outwards.
+  // The lateral force points back towards the hole (the cap's normal is tilted by ρ / R).
+  const auto spec = sim_test::pegRing();
+  const double hole_radius = 0.5 * spec.ring->inner_diameter_m;
+  for (const double d : {0.0012, 0.003, 0.008}) {
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector2d u = direction(k);
+      const auto r = sim_test::guardedPress(spec, d * u);
+      REQUIRE_FALSE(r.inserted);
+      const double lever = hole_radius - d;
+      const double crown = lever * lever / (2.0 * spec.tool.end_crown_radius_m);
+      const Eigen::Vector2d cop = centreOfPressure(r.wrench, -spec.tool.length_m + crown);
+      INFO("offset " << d * 1e3 << " mm, direction " << k << ": wrench " << r.wrench.transpose() << ", centre of pressure "
+                     << cop.transpose() * 1e3 << " mm, expected " << (lever * u).transpose() * 1e3);
+      CHECK(cop.norm() - lever < 0.0005);
+      CHECK(cop.norm() - lever > -0.0035);
+      CHECK(cop.normalized().dot(u) > std::cos(20 * kPi / 180));
+      CHECK(r.wrench.head<2>().dot(u) < 0);
+    }
+  }
+}
