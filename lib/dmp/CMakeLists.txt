@@ -5,3 +5,7 @@ skill_add_library(NAME dmp DEPS skill::common Eigen3::Eigen PRIVATE_DEPS Ceres::
 add_executable(dmp_make_demos tools/make_demos.cpp)
 target_link_libraries(dmp_make_demos PRIVATE skill::dmp)
 skill_set_warnings(dmp_make_demos)
+
+# Lets GCC vectorize the branch-free clamp in the batched exp of the forcing term (fast_exp.hpp). It
+# changes no result: it only drops the assumption that floating-point operations may trap.
+target_compile_options(skill_dmp PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-trapping-math>)

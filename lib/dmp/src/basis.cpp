@@ -11,9 +11,6 @@
 namespace dmp {
 namespace {
 
-// Bases whose exponent exceeds the cell owner's by more than this contribute < exp(-40) = 4e-18.
-constexpr double kExponentCutoff = 40.0;
-
 // min over s in [lo, hi] of h_j (s - c_j)^2 - h_i (s - c_i)^2 (a quadratic in s).
 double minExponentGap(double lo, double hi, double cj, double hj, double ci, double hi_w) {
   auto gap = [&](double s) { return hj * (s - cj) * (s - cj) - hi_w * (s - ci) * (s - ci); };
@@ -60,8 +57,9 @@ void checkBasis(const BasisSpec& basis) {
   }
 }
 
-BasisEvaluator::BasisEvaluator(const BasisSpec& basis) {
+BasisEvaluator::BasisEvaluator(const BasisSpec& basis, double exponent_cutoff) {
   checkBasis(basis);
+  if (!(exponent_cutoff > 0)) throw std::invalid_argument("basis exponent cutoff must be positive");
   const int n = basis.size();
   centers_.assign(basis.centers.data(), basis.centers.data() + n);
   widths_.assign(basis.widths.data(), basis.widths.data() + n);
@@ -76,7 +74,7 @@ BasisEvaluator::BasisEvaluator(const BasisSpec& basis) {
     const double lo = cell_upper_[i + 1], hi = cell_upper_[i];
     int first = i, last = i;
     for (int j = 0; j < n; ++j) {
-      if (minExponentGap(lo, hi, centers_[j], widths_[j], centers_[i], widths_[i]) <= kExponentCutoff) {
+      if (minExponentGap(lo, hi, centers_[j], widths_[j], centers_[i], widths_[i]) <= exponent_cutoff) {
         first = std::min(first, j);
         last = std::max(last, j);
       }
@@ -87,16 +85,20 @@ BasisEvaluator::BasisEvaluator(const BasisSpec& basis) {
   }
 }
 
-BasisWindow BasisEvaluator::evaluate(double s, double* phi) const {
+int BasisEvaluator::cellOf(double s) const {
   // Cells are ordered by decreasing phase: find the first cell whose lower bound is below s.
-  const int n = static_cast<int>(centers_.size());
-  int lo = 0, hi = n - 1;
+  int lo = 0, hi = size() - 1;
   while (lo < hi) {
     const int mid = (lo + hi) / 2;
     if (s > cell_upper_[mid + 1]) hi = mid;
     else lo = mid + 1;
   }
-  const int first = first_[lo], count = count_[lo];
+  return lo;
+}
+
+BasisWindow BasisEvaluator::evaluate(double s, double* phi) const {
+  const int cell = cellOf(s);
+  const int first = first_[cell], count = count_[cell];
   double min_exponent = std::numeric_limits<double>::infinity();
   for (int j = 0; j < count; ++j) {
     const double delta = s - centers_[first + j];

@@ -72,6 +72,7 @@ Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw optionError("scale", e.what());
   }
+  forcing_ = ForcingEvaluator(spec.basis, spec.weights, M_);
 }
 
 Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options, const Eigen::MatrixXd& forcing_matrix) {
@@ -79,6 +80,7 @@ Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options, const Eig
   if (forcing_matrix.rows() != spec.dimension() || forcing_matrix.cols() != spec.dimension())
     throw optionError("forcing_matrix", "must be D x D");
   M_ = forcing_matrix;
+  forcing_ = ForcingEvaluator(spec.basis, spec.weights, M_);
 }
 
 void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
@@ -92,6 +94,8 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   if (!std::isfinite(options.tau_s) || options.tau_s < 0) throw optionError("tau_s", "must be positive (0 = the skill's)");
   tau_ = options.tau_s > 0 ? options.tau_s : spec.tau_s;
   alpha_ = spec.alpha;
+  phase_rate_per_s_ = alpha_ / tau_;
+  inv_tau_ = 1.0 / tau_;
   k_ = spec.k;
   d_ = spec.d;
   integrator_ = options.integrator;
@@ -108,8 +112,6 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   tol_m_ = options.convergence_tol_m;
   max_factor_ = options.max_duration_factor;
   gain_ = options.phase_stop_gain_per_m2;
-  W_ = spec.weights;
-  basis_ = BasisEvaluator(spec.basis);
   const Eigen::Index D = spec.dimension();
   x_ = start_;
   v_ = Eigen::VectorXd::Zero(D);
@@ -117,11 +119,13 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   f0_.resize(D);
   f1_.resize(D);
   f2_.resize(D);
-  raw_.resize(D);
-  phi_.resize(basis_.maxWindow());
 }
 
-double Rollout::phase() const { return detail::fastExpNonPositive(-alpha_ * t_phase_ / tau_); }
+inline double Rollout::phaseAt(double phase_time_s) const {
+  return detail::fastExpNonPositive(-phase_rate_per_s_ * phase_time_s);
+}
+
+double Rollout::phase() const { return phaseAt(t_phase_); }
 
 bool Rollout::done() const {
   if (t_phase_ < tau_ * (1 - 1e-12)) return false;
@@ -130,22 +134,6 @@ bool Rollout::done() const {
   return (goal_ - x_).norm() <= tol_m_ && tau_ * xd_.norm() <= tol_m_;
 }
 
-void Rollout::forcingAt(double phase_time_s, double* out) {
-  const double s = detail::fastExpNonPositive(-alpha_ * phase_time_s / tau_);
-  const BasisWindow window = basis_.evaluate(s, phi_.data());
-  const Eigen::Index D = W_.rows();
-  raw_.setZero();
-  for (int j = 0; j < window.count; ++j) {
-    const double* w = W_.col(window.first + j).data();
-    const double p = phi_[j];
-    for (Eigen::Index r = 0; r < D; ++r) raw_[r] += p * w[r];
-  }
-  for (Eigen::Index r = 0; r < D; ++r) {
-    double acc = 0;
-    for (Eigen::Index c = 0; c < D; ++c) acc += M_(r, c) * raw_[c];
-    out[r] = s * acc;
-  }
-}
 
 void Rollout::step(double dt_s) { advance(dt_s, 1.0); }
 
@@ -156,13 +144,14 @@ void Rollout::step(double dt_s, const Eigen::VectorXd& measured_position) {
 
 void Rollout::advance(double dt_s, double tau_factor) {
   // In phase time the perturbed DMP is the unperturbed one, slowed down: h = dt_p / tau.
-  const double dt_phase = dt_s / tau_factor;
-  const double h = dt_phase / tau_;
+  // (Divisions only when phase stopping is slowing the skill: they are a fair part of a step.)
+  const bool slowed = tau_factor != 1.0;
+  const double dt_phase = slowed ? dt_s / tau_factor : dt_s;
+  const double h = dt_phase * inv_tau_;
   const Eigen::Index D = x_.size();
-  if (cached_f0_time_ != t_phase_) forcingAt(t_phase_, f0_.data());
+  if (cached_f0_time_ != t_phase_) forcing_.evaluate(phaseAt(t_phase_), f0_.data());
   if (integrator_ == Integrator::rk4) {
-    forcingAt(t_phase_ + 0.5 * dt_phase, f1_.data());
-    forcingAt(t_phase_ + dt_phase, f2_.data());
+    forcing_.evaluate(phaseAt(t_phase_ + 0.5 * dt_phase), f1_.data(), phaseAt(t_phase_ + dt_phase), f2_.data());
     for (Eigen::Index r = 0; r < D; ++r) detail::rk4Step(x_[r], v_[r], goal_[r], f0_[r], f1_[r], f2_[r], k_, d_, h);
     f0_.swap(f2_);
     cached_f0_time_ = t_phase_ + dt_phase;
@@ -171,7 +160,7 @@ void Rollout::advance(double dt_s, double tau_factor) {
   }
   t_phase_ += dt_phase;
   t_ += dt_s;
-  const double inv_tau_e = 1.0 / (tau_ * tau_factor);
+  const double inv_tau_e = slowed ? inv_tau_ / tau_factor : inv_tau_;
   for (Eigen::Index r = 0; r < D; ++r) xd_[r] = v_[r] * inv_tau_e;
 }
 

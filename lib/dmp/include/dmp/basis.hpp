@@ -6,9 +6,9 @@
 // at its neighbour's center (the last basis copies its neighbour's width).
 //
 // Evaluation is exact to machine precision but not O(N): for each Voronoi cell of the centers we
-// precompute the window of bases whose exponent can come within 40 of the cell's own basis
-// (exp(-40) = 4e-18 relative); the others are dropped. Exponents are shifted by their minimum before
-// exp(), so phi stays finite even when every psi underflows (s -> 0 during run-on).
+// precompute the window of bases whose exponent can come within a cutoff (default 40) of the cell's
+// own basis (exp(-40) = 4e-18 relative); the others are dropped. Exponents are shifted by their
+// minimum before exp(), so phi stays finite even when every psi underflows (s -> 0 during run-on).
 #include <Eigen/Core>
 #include <vector>
 
@@ -34,16 +34,37 @@ struct BasisWindow {
   int count = 0;
 };
 
+/// exp(-40) = 4e-18: the windowed sum equals the full one to machine precision.
+inline constexpr double kDefaultExponentCutoff = 40.0;
+
 /// Normalized activations, evaluated without allocation. Built once per skill (allocates there).
 class BasisEvaluator {
  public:
   BasisEvaluator() = default;
-  explicit BasisEvaluator(const BasisSpec& basis);
+  /// Bases whose exponent can exceed the cell owner's by more than `exponent_cutoff` anywhere in the
+  /// cell are dropped from its window (their terms are below exp(-cutoff) of the owner's).
+  explicit BasisEvaluator(const BasisSpec& basis, double exponent_cutoff = kDefaultExponentCutoff);
 
   /// Writes phi_first .. phi_{first+count-1} to `phi` (capacity >= maxWindow()). s >= 0.
   BasisWindow evaluate(double s, double* phi) const;
   int maxWindow() const { return max_window_; }
   int size() const { return static_cast<int>(centers_.size()); }
+
+  /// The Voronoi cell of the centers that contains s (binary search).
+  int cellOf(double s) const;
+  /// Same, walking from `hint`: O(1) when s moves by less than a cell between calls (a rollout).
+  int cellOf(double s, int hint) const {
+    // The same cell as the binary search: cell i is the first whose lower bound is below s.
+    const int last = size() - 1;
+    int i = hint < 0 ? 0 : hint > last ? last : hint;
+    while (i > 0 && !(s <= cell_upper_[i])) --i;
+    while (i < last && !(s > cell_upper_[i + 1])) ++i;
+    return i;
+  }
+  /// The bases that matter anywhere in `cell` (exponent within the cutoff of the cell owner's).
+  BasisWindow cellWindow(int cell) const { return {first_[cell], count_[cell]}; }
+  const double* centers() const { return centers_.data(); }
+  const double* widths() const { return widths_.data(); }
 
  private:
   std::vector<double> centers_, widths_, cell_upper_;  // cell i covers (cell_upper_[i+1], cell_upper_[i]]

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "dmp/basis.hpp"
+#include "dmp/forcing_evaluator.hpp"
 #include "dmp/skill_spec.hpp"
 #include "dmp/variant.hpp"
 
@@ -64,15 +64,16 @@ class Rollout {
 
  private:
   void init(const SkillSpec& spec, const RolloutOptions& options);
-  void forcingAt(double phase_time_s, double* out);  // M f(s(t_p)), D values
+  double phaseAt(double phase_time_s) const;  // s(t_p), closed form
   void advance(double dt_s, double tau_factor);
 
-  Eigen::MatrixXd W_, M_;
-  BasisEvaluator basis_;
+  Eigen::MatrixXd M_;
+  ForcingEvaluator forcing_;  // holds M W
   Eigen::VectorXd start_, goal_, x_, v_, xd_;
-  Eigen::VectorXd f0_, f1_, f2_, raw_, phi_;  // scratch, sized once
+  Eigen::VectorXd f0_, f1_, f2_;  // scratch, sized once
   double cached_f0_time_ = -1;
   double alpha_ = 4, k_ = 0, d_ = 0, tau_ = 1, max_dt_ = 0;
+  double phase_rate_per_s_ = 4, inv_tau_ = 1;  // alpha / tau, 1 / tau
   double t_ = 0, t_phase_ = 0;
   Integrator integrator_ = Integrator::rk4;
   bool run_on_ = false;
