@@ -71,6 +71,19 @@ void fitBenchmark(benchmark::State& state, dmp::FitMethod method) {
   for (auto _ : state) benchmark::DoNotOptimize(dmp::fitSkill({demo}, options));
 }
 
+// The parts of an lwr fit: demo preprocessing (resampling, Savitzky-Golay smoothing and
+// differentiation) and the per-demo quality report (a rollout at the demo's sample times).
+void BM_PrepareDemo(benchmark::State& state) {
+  const dmp::Demo demo = arcDemo(1000, 2e-4);
+  for (auto _ : state) benchmark::DoNotOptimize(dmp::prepareDemo(demo));
+}
+
+void BM_EvaluateFit(benchmark::State& state) {
+  const std::vector<dmp::PreparedDemo> prepared{dmp::prepareDemo(arcDemo(1000, 2e-4))};
+  dmp::FitOptions options;
+  for (auto _ : state) benchmark::DoNotOptimize(dmp::evaluateFit(skill50(), prepared, options.integration_dt_s));
+}
+
 void BM_FitLwr(benchmark::State& state) { fitBenchmark(state, dmp::FitMethod::lwr); }
 void BM_FitCeres(benchmark::State& state) { fitBenchmark(state, dmp::FitMethod::ceres); }
 void BM_FitCeresTrajectory(benchmark::State& state) { fitBenchmark(state, dmp::FitMethod::ceres_trajectory); }
@@ -80,6 +93,8 @@ void BM_FitCeresTrajectory(benchmark::State& state) { fitBenchmark(state, dmp::F
 BENCHMARK(BM_StepRk4);
 BENCHMARK(BM_StepSemiImplicitEuler);
 BENCHMARK(BM_Rollout1000Steps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PrepareDemo)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EvaluateFit)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FitLwr)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitCeres)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitCeresTrajectory)->Unit(benchmark::kMillisecond);

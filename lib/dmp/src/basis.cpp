@@ -105,11 +105,10 @@ BasisWindow BasisEvaluator::evaluate(double s, double* phi) const {
     phi[j] = widths_[first + j] * delta * delta;
     min_exponent = std::min(min_exponent, phi[j]);
   }
+  for (int j = 0; j < count; ++j) phi[j] = min_exponent - phi[j];
+  detail::expBatch(phi, count);
   double sum = 0;
-  for (int j = 0; j < count; ++j) {
-    phi[j] = detail::fastExpNonPositive(min_exponent - phi[j]);
-    sum += phi[j];
-  }
+  for (int j = 0; j < count; ++j) sum += phi[j];
   const double inv = 1.0 / sum;
   for (int j = 0; j < count; ++j) phi[j] *= inv;
   return {first, count};

@@ -9,6 +9,15 @@
 #include <cstdint>
 #include <cstring>
 
+// Hot loops marked with this are compiled twice on x86-64 ELF builds, for AVX2 and for the baseline,
+// and the loader picks one for the CPU. Without FMA in the AVX2 clone both round every operation
+// alike, so results are bit-identical on every x86-64 CPU.
+#if defined(__x86_64__) && defined(__ELF__) && (defined(__clang__) ? __clang_major__ >= 14 : defined(__GNUC__))
+#define DMP_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define DMP_SIMD_CLONES
+#endif
+
 namespace dmp::detail {
 
 inline std::array<double, 32> makeTwoToTheJOver32() {
@@ -70,5 +79,8 @@ inline void fastExpBatch(double* x, int n) {
     x[i] = p * scale;
   }
 }
+
+/// fastExpBatch compiled with DMP_SIMD_CLONES (fast_exp.cpp), for callers outside a cloned loop.
+void expBatch(double* x, int n);
 
 }  // namespace dmp::detail

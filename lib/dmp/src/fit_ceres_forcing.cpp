@@ -30,7 +30,7 @@ struct ForcingResidual {
       for (Eigen::Index r = 0; r < D; ++r) {
         T model = T(0.0);
         for (Eigen::Index c = 0; c < D; ++c) model += M(r, c) * raw[c];
-        residual[i * D + r] = sample.target[r] - model;
+        residual[i * D + r] = data_.targets(r, samples_[i]) - model;
       }
     }
     return true;

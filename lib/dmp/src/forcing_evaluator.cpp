@@ -17,13 +17,8 @@ constexpr double kExponentCutoff = 34.0;
 
 // For each of `phases` phases s[p] sharing one window (length a multiple of kLanes):
 //   acc[p rows + r] = sum_j psi_pj m[j rows + r],   psi_pj = exp(own[p] - h_j (s[p] - c_j)^2).
-// The hot loop of a rollout step. On x86-64 ELF builds it is compiled twice, for AVX2 and for the
-// baseline, and the loader picks one for the CPU. The AVX2 clone has no FMA, so both clones round
-// every operation alike and a rollout is bit-identical on every x86-64 CPU.
-#if defined(__x86_64__) && defined(__ELF__) && (defined(__clang__) ? __clang_major__ >= 14 : defined(__GNUC__))
-__attribute__((target_clones("avx2", "default")))
-#endif
-void windowSums(const double* c, const double* h, const double* m, int rows, const double* s,
+// The hot loop of a rollout step (AVX2 and baseline clones, see fast_exp.hpp).
+DMP_SIMD_CLONES void windowSums(const double* c, const double* h, const double* m, int rows, const double* s,
                 const double* own_exponent, int phases, int count, double* psi, double* acc) {
   for (int p = 0; p < phases; ++p)
     for (int j = 0; j < count; ++j) {

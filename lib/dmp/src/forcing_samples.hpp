@@ -15,12 +15,12 @@ struct ForcingSample {
   double s = 0;
   BasisWindow window;
   int phi_offset = 0;       // into ForcingData::phi
-  Eigen::VectorXd target;   // f_i(t), D
 };
 
 struct ForcingData {
   std::vector<ForcingSample> samples;
   std::vector<double> phi;               // flattened windows
+  Eigen::MatrixXd targets;               // f_i(t), D x samples (column k: samples[k])
   std::vector<Eigen::MatrixXd> transforms;  // M_i per demo
   int dimension = 0;
 };
