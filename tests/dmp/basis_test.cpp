@@ -48,6 +48,19 @@ TEST_CASE("windowed basis evaluation matches the full sum to machine precision")
   }
 }
 
+TEST_CASE("cell search from any hint finds the cell of the binary search") {
+  for (int n : {2, 3, 50}) {
+    const dmp::BasisEvaluator evaluator(dmp::makeBasis(n, 4.0));
+    for (int k = 0; k <= 500; ++k) {
+      const double s = k == 500 ? 0.0 : std::exp(-8.0 * k / 500.0);
+      const int cell = evaluator.cellOf(s);
+      for (int hint = -1; hint <= n; ++hint) REQUIRE(evaluator.cellOf(s, hint) == cell);
+      const dmp::BasisWindow w = evaluator.cellWindow(cell);
+      REQUIRE((w.first <= cell && cell < w.first + w.count));
+    }
+  }
+}
+
 TEST_CASE("basis centers are evenly spaced in time and widths come from the spacing") {
   const double alpha = 4.0, overlap = 0.5;
   const dmp::BasisSpec basis = dmp::makeBasis(10, alpha, overlap);

@@ -1,5 +1,7 @@
 // Demo CSV parsing (errors name file, line and column) and the Savitzky-Golay smoothing/differentiation.
 #include <catch2/catch.hpp>
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 
 #include "common/input_error.hpp"
@@ -64,6 +66,41 @@ TEST_CASE("savitzky golay recovers a cubic and its derivatives exactly") {
     REQUIRE(p.velocity(0, i) == Approx(0.3 - 0.4 * t + 0.15 * t * t).margin(1e-10));
     REQUIRE(p.acceleration(0, i) == Approx(-0.4 + 0.3 * t).margin(1e-8));
   }
+}
+
+TEST_CASE("savitzky golay equals a least squares cubic fitted around every sample") {
+  // Reference: at each sample, fit a cubic in t - t_i to the window's samples (shifted inwards at
+  // the ends, as documented) with a dense QR, and read value, slope and twice the t^2 coefficient.
+  dmp::Demo demo;
+  demo.columns = {"x", "y"};
+  const int n = 300;
+  demo.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, 1.5);
+  demo.position.resize(2, n);
+  std::uint64_t state = 99;
+  for (int i = 0; i < n; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    demo.position(0, i) = 0.2 * std::sin(3 * demo.t_s(i)) + 1e-3 * u;
+    demo.position(1, i) = 0.1 * demo.t_s(i) * demo.t_s(i) - 2e-3 * u;
+  }
+  const dmp::PreparedDemo p = dmp::prepareDemo(demo);
+  const int half = static_cast<int>(std::lround(p.window_s / (2 * p.dt_s)));
+  REQUIRE(half >= 2);
+  double worst[3] = {0, 0, 0};
+  const Eigen::MatrixXd* got[3] = {&p.position, &p.velocity, &p.acceleration};
+  for (int i = 0; i < n; ++i) {
+    const int first = std::clamp(i - half, 0, n - 1 - 2 * half);
+    Eigen::MatrixXd V(2 * half + 1, 4);
+    for (int j = 0; j <= 2 * half; ++j)
+      for (int q = 0; q < 4; ++q) V(j, q) = std::pow(p.t_s(first + j) - p.t_s(i), q);
+    const Eigen::MatrixXd a = V.colPivHouseholderQr().solve(demo.position.middleCols(first, 2 * half + 1).transpose());
+    const Eigen::VectorXd expected[3] = {a.row(0).transpose(), a.row(1).transpose(), 2 * a.row(2).transpose()};
+    for (int q = 0; q < 3; ++q) worst[q] = std::max(worst[q], (got[q]->col(i) - expected[q]).cwiseAbs().maxCoeff());
+  }
+  INFO("worst differences: " << worst[0] << " m, " << worst[1] << " m/s, " << worst[2] << " m/s^2");
+  CHECK(worst[0] < 1e-14);  // signals of order 0.1-1 in m, m/s, m/s^2
+  CHECK(worst[1] < 1e-12);
+  CHECK(worst[2] < 1e-10);
 }
 
 TEST_CASE("smoothing attenuates noise in the second derivative") {

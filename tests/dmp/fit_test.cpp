@@ -48,6 +48,33 @@ TEST_CASE("fitting methods agree on clean data") {
   CHECK(lwr.fit.solver.termination.empty());
 }
 
+TEST_CASE("lwr weights are the closed form of locally weighted regression") {
+  // Reference (one demo, so M = I): w_l = sum_t psi_l(s_t) s_t f_t / sum_t psi_l(s_t) s_t^2 over every
+  // sample, with f_t = tau^2 xdd - k (g - x) + d tau xd from the same smoothed demo, and the fit's
+  // documented ridge of 1e-12 times the mass (it keeps unexcited dimensions at zero).
+  const dmp::Demo demo = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.2, 500, 2e-4);
+  const dmp::SkillSpec skill = fit({demo}, FitMethod::lwr, 40);
+  const dmp::PreparedDemo p = dmp::prepareDemo(demo);
+  const double tau = p.duration_s;
+  Eigen::MatrixXd expected(3, 40);
+  for (int l = 0; l < 40; ++l) {
+    Eigen::Vector3d numerator = Eigen::Vector3d::Zero();
+    double denominator = 0;
+    for (Eigen::Index t = 0; t < p.t_s.size(); ++t) {
+      const double s = std::exp(-skill.alpha * p.t_s(t) / tau);
+      const double psi = std::exp(-skill.basis.widths(l) * std::pow(s - skill.basis.centers(l), 2));
+      const Eigen::Vector3d f = tau * tau * p.acceleration.col(t) - skill.k * (p.goal - p.position.col(t)) +
+                                skill.d * tau * p.velocity.col(t);
+      numerator += psi * s * f;
+      denominator += psi * s * s;
+    }
+    expected.col(l) = numerator / (denominator * (1 + 1e-12));
+  }
+  const double error = (skill.weights - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff();
+  INFO("largest weight difference relative to the largest weight: " << error);
+  CHECK(error < 1e-13);
+}
+
 TEST_CASE("ceres-trajectory has a lower position rmse than lwr on noisy demos") {
   const dmp::Demo clean = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 300);
   const dmp::Demo noisy = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 300, 1e-3, 42);
