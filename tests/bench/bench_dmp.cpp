@@ -1,5 +1,6 @@
 // Speed of the DMP library: per-step cost of the integrators (3-D, 50 basis functions per dimension),
-// a whole 1000-step rollout, and each fitting method on a 1000-sample 3-D demo.
+// the construction they exclude, a whole 1000-step rollout, and each fitting method on a 1000-sample
+// 3-D demo (lwr also in its parts: demo preprocessing and the per-demo report rollout).
 // Targets (issue 3): <= 100 ns per RK4 step, lwr fit <= 1 ms, ceres fit <= 50 ms.
 #include <benchmark/benchmark.h>
 
@@ -56,6 +57,17 @@ void stepBenchmark(benchmark::State& state, dmp::Integrator integrator) {
 void BM_StepRk4(benchmark::State& state) { stepBenchmark(state, dmp::Integrator::rk4); }
 void BM_StepSemiImplicitEuler(benchmark::State& state) { stepBenchmark(state, dmp::Integrator::semi_implicit_euler); }
 
+// What BM_Step* leave out of the timing: building a Rollout (stability limit, variant transform,
+// the forcing evaluator's windows and M W). Paid once per rollout, not per step.
+void BM_RolloutConstruction(benchmark::State& state) {
+  dmp::RolloutOptions options;
+  options.tau_s = 1.0;
+  for (auto _ : state) {
+    dmp::Rollout rollout(skill50(), options);
+    benchmark::DoNotOptimize(rollout.position().data());
+  }
+}
+
 void BM_Rollout1000Steps(benchmark::State& state) {
   dmp::RolloutOptions options;
   options.tau_s = 1.0;
@@ -92,6 +104,7 @@ void BM_FitCeresTrajectory(benchmark::State& state) { fitBenchmark(state, dmp::F
 
 BENCHMARK(BM_StepRk4);
 BENCHMARK(BM_StepSemiImplicitEuler);
+BENCHMARK(BM_RolloutConstruction)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Rollout1000Steps)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PrepareDemo)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvaluateFit)->Unit(benchmark::kMicrosecond);
