@@ -1,5 +1,6 @@
-// A short peg-ring run end to end (Bullet, BT, DMP skills, BLS with exact recursive-ridge updates): the force decision agrees with the ground
-// truth, the run's learning is exactly "relabel (§III.B.4) then update", and the updates reduce the error.
+// A short peg-ring run end to end (Bullet, BT, DMP skills, the default experiment's BLS policy): the force
+// decision agrees with the ground truth, the run's learning is exactly "relabel (§III.B.4) then update", and
+// the updates make the model better at attempts it has not learned from.
 #include <catch2/catch.hpp>
 
 #include "tasks/experiment_spec.hpp"
@@ -11,6 +12,9 @@ using namespace tasks::peg_ring;
 
 namespace {
 
+constexpr int kInsertions = 30;
+constexpr int kLearnedFrom = 20;  // the held-out check learns insertions [0, 20) and tests on [20, 30)
+
 struct ShortRun {
   tasks::ExperimentSpec spec;
   RunLog log;
@@ -20,7 +24,8 @@ const ShortRun& shortRun() {
   static const ShortRun run = [] {
     ShortRun r;
     r.spec = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
-                                       {"trials.insertions=20", "table.checkpoints=[0]", "table.window=20", "policy.type=bls_rr"});
+                                       {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
+                                        "table.window=" + std::to_string(kInsertions)});
     runPegRing(r.spec, "bls", 1,
                {[&](const RunHeader& h) { r.log.header = h; }, [&](const TrialRecord& t) { r.log.trials.push_back(t); }});
     return r;
@@ -28,22 +33,35 @@ const ShortRun& shortRun() {
   return run;
 }
 
+std::vector<LabelledSample> calibrationSamples(const RunHeader& header) {
+  std::vector<LabelledSample> samples;
+  for (const auto& c : header.calibration) samples.push_back({c.wrench, -c.point_m});
+  return samples;
+}
+
+std::vector<AttemptObservation> observations(const TrialRecord& t) {
+  std::vector<AttemptObservation> obs;
+  for (const auto& a : t.attempt_log) obs.push_back({a.point_m, a.wrench});
+  return obs;
+}
+
 }  // namespace
 
 TEST_CASE("peg ring force based success detection agrees with the ground truth") {
   const auto& run = shortRun();
-  REQUIRE(run.log.trials.size() == 20);
+  REQUIRE(run.log.trials.size() == static_cast<std::size_t>(kInsertions));
   const DetectionCounts d = countDetections({run.log});
   const long long total = d.true_positive + d.false_positive + d.true_negative + d.false_negative;
   INFO("TP " << d.true_positive << " FP " << d.false_positive << " TN " << d.true_negative << " FN " << d.false_negative);
-  CHECK(total > 20);
-  // Most trials end in a real insertion that the force recognises; a false "inserted" (which teaches the
-  // policy a wrong label) is rare. Misses are common: the flat contacts overlap (results/peg_ring/README.md).
-  CHECK(d.true_positive >= 10);
-  CHECK(double(d.false_positive) / double(total) <= 0.03);
-  CHECK(double(d.true_positive + d.true_negative) / double(total) >= 0.85);
+  CHECK(total > kInsertions);
+  // A false "inserted" would teach the policy a wrong label: none. A miss (the peg in the hole but pressed
+  // against its wall, beyond the clearance) costs one more attempt: rare.
+  CHECK(d.false_positive == 0);
+  CHECK(d.true_positive >= kInsertions - 1);
+  CHECK(double(d.true_positive + d.true_negative) / double(total) >= 0.98);
   for (const auto& t : run.log.trials) {
     CHECK(t.error.empty());
+    CHECK(t.success);
     for (const auto& a : t.attempt_log) {
       CHECK(a.contact);  // every descent ends on the ring or on the table inside it
       // The ground truth is the geometry: inserted means the tip went below the ring's top face.
@@ -57,52 +75,41 @@ TEST_CASE("peg ring run learns exactly the relabelled attempts") {
   // success) reproduces every prediction the run logged, bit for bit.
   const auto& run = shortRun();
   BlsPolicy replay(run.spec.policy, subSeed(1, 1));
-  std::vector<LabelledSample> calibration;
-  for (const auto& c : run.log.header.calibration) calibration.push_back({c.wrench, -c.point_m});
+  const auto calibration = calibrationSamples(run.log.header);
   replay.calibrate(calibration);
   int learned = 0;
   for (const auto& t : run.log.trials) {
-    std::vector<AttemptObservation> obs;
     for (const auto& a : t.attempt_log) {
       REQUIRE(a.has_prediction);
       CHECK(*replay.predictCorrection(a.wrench) == a.prediction_m);
-      obs.push_back({a.point_m, a.wrench});
     }
-    replay.endInsertion(obs, t.success);
+    replay.endInsertion(observations(t), t.success);
     if (t.success) learned += static_cast<int>(t.attempt_log.size()) - 1;
     CHECK(replay.modelSamples() == t.model_samples);
     CHECK(t.model_samples == static_cast<int>(calibration.size()) + learned);
   }
 }
 
-// Measured at the time of writing: with 20 insertions this does NOT hold (bls_rr: 2.54 mm frozen vs 2.72 mm
-// learned): the relabelled targets p* − p_i carry up to 1 mm of slack and the rim wrench is ambiguous in the
-// offset's size. Over 100 insertions the first-attempt error does fall (2.6 -> 1.4 mm, results/peg_ring).
-// Kept as an expected-to-fail check so that the day it holds is noticed.
-TEST_CASE("peg ring bls updates reduce the prediction error on the attempts seen", "[!mayfail]") {
+TEST_CASE("peg ring bls updates reduce the prediction error on attempts not learned from") {
+  // Frozen (calibration only) against learned from the first 20 insertions, both scored on the failed
+  // attempts of the last 10, which neither has learned from, against the true vector to the hole (which
+  // the policy never sees; its labels p* - p_i are off by up to the clearance).
   const auto& run = shortRun();
   BlsPolicy frozen(run.spec.policy, subSeed(1, 1)), learned(run.spec.policy, subSeed(1, 1));
-  std::vector<LabelledSample> calibration;
-  for (const auto& c : run.log.header.calibration) calibration.push_back({c.wrench, -c.point_m});
-  frozen.calibrate(calibration);
-  learned.calibrate(calibration);
+  frozen.calibrate(calibrationSamples(run.log.header));
+  learned.calibrate(calibrationSamples(run.log.header));
+  for (int i = 0; i < kLearnedFrom; ++i) learned.endInsertion(observations(run.log.trials[i]), run.log.trials[i].success);
   double before = 0, after = 0;
   int n = 0;
-  for (const auto& t : run.log.trials) {
-    std::vector<AttemptObservation> obs;
-    for (const auto& a : t.attempt_log) obs.push_back({a.point_m, a.wrench});
-    learned.endInsertion(obs, t.success);
-  }
-  // Error against the truth (the vector to the true centre), which the policy never saw.
-  for (const auto& t : run.log.trials)
-    for (const auto& a : t.attempt_log) {
+  for (int i = kLearnedFrom; i < kInsertions; ++i)
+    for (const auto& a : run.log.trials[i].attempt_log) {
       if (a.inserted) continue;
       const Eigen::Vector2d truth = a.ring_center_m - a.point_m;
       before += (*frozen.predictCorrection(a.wrench) - truth).norm();
       after += (*learned.predictCorrection(a.wrench) - truth).norm();
       ++n;
     }
-  REQUIRE(n > 3);
-  INFO("mean error before " << before / n * 1e3 << " mm, after " << after / n * 1e3 << " mm");
-  CHECK(after < before);
+  REQUIRE(n >= 10);
+  INFO(n << " held-out attempts; mean error frozen " << before / n * 1e3 << " mm, learned " << after / n * 1e3 << " mm");
+  CHECK(after < 0.9 * before);
 }
