@@ -26,6 +26,7 @@
 #include "dmp/basis.hpp"
 #include "dmp/demo.hpp"
 #include "dmp/fit.hpp"
+#include "dmp/forcing_evaluator.hpp"
 #include "dmp/forcing_transform.hpp"
 #include "dmp/min_jerk.hpp"
 #include "dmp/rollout.hpp"

@@ -2,10 +2,12 @@
 // The forcing term of a rollout (paper eq. 4-5 and 13) for one fixed transform M:
 //   M f(s) = s * sum_i phi_i(s) (M w_i) = s * (sum_i psi_i(s) m_i) / (sum_i psi_i(s)),   m_i = M w_i.
 // M W is formed once here, so an evaluation is one pass over the active window of bases: one
-// exponential per active basis, shared by all D dimensions, then D weighted sums and one division.
-// The window and the underflow guard are those of dmp::BasisEvaluator (exponents shifted by their
-// minimum; bases more than exp(-40) below the cell owner dropped), so the result equals the
-// normalize-then-sum evaluation to rounding (about 1e-15 relative, tested against the full sum).
+// exponential per active basis, shared by all D dimensions and the normalization, then one division.
+// Windows are those of dmp::BasisEvaluator with terms below exp(-34) = 1.7e-15 of the cell owner's
+// dropped, padded to whole SIMD registers; exponents are shifted by the owner's (its term is 1, so
+// nothing underflows as s -> 0). The result equals the plain normalize-then-sum of every basis to
+// about 1e-15 of s max_i |M w_i| (tested against a long-double reference). Not thread-safe: evaluate()
+// updates a cell hint and a scratch buffer (one evaluator per rollout).
 #include <Eigen/Core>
 #include <vector>
 
