@@ -1,5 +1,5 @@
-// Physics throughput of the peg-ring scene while the peg is in contact (1 ms step, one thread).
-// Run on a quiet machine (check `uptime`); the figures go into lib/sim/README.md.
+// Physics throughput of the peg-ring scene (1 ms step, one thread), in the states the peg-ring task
+// spends its steps in. Run on a quiet machine (check `uptime`); the figures go into lib/sim/README.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -16,33 +16,65 @@ sim::WorldSpec pegRing() {
   return sim::loadWorldSpec(variant ? variant : std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json");
 }
 
-// A world whose peg has been lowered at `offset_m` and pressed for 0.2 s: inserted (small offsets)
-// or resting on the ring's top face (large ones).
-sim::World pressedWorld(const sim::WorldSpec& spec, double offset_m) {
-  sim::World world(spec, 1);
+// The task's decision press (lib/tasks/src/peg_ring/context.cpp): descend from 3 mm above the ring
+// top at `offset_m` until |f| > 3 N, then hold the set point press_force / k_z below the tip.
+// Returns the number of steps taken; the world is left pressing.
+long long guardedPress(sim::World& world, double offset_m, double press_force_n, long long settle_steps) {
+  const sim::WorldSpec& spec = world.spec();
   Eigen::Isometry3d flange = world.groundTruth().ring_pose;
-  const double tool_length = -world.flangeToToolTip().translation().z();
-  flange.translation() += Eigen::Vector3d(offset_m, 0, tool_length + 0.002);
+  const Eigen::Vector3d tip = world.flangeToToolTip().translation();
+  flange.translation() += Eigen::Vector3d(offset_m, 0, 0.003) - tip;
   world.resetFlange(flange);
   Eigen::Isometry3d target = flange;
-  target.translation().z() -= 0.008;
-  world.commandFlangePose(target);
-  for (int i = 0; i < 200; ++i) world.step();
-  return world;
+  long long steps = 0, contact = -1;
+  while (contact < 0 || steps - contact < settle_steps) {
+    if (contact < 0) {
+      target.translation().z() -= 0.08 * spec.dt_s;  // the insert skill's mean speed
+      world.commandFlangePose(target);
+    }
+    world.step();
+    ++steps;
+    if (contact < 0 && world.sensorWrench().head<3>().norm() > 3.0) {
+      contact = steps;
+      target.translation().z() =
+          world.toolTipPose().translation().z() - tip.z() - press_force_n / spec.impedance.stiffness_n_per_m.z();
+      world.commandFlangePose(target);
+    }
+    if (steps > 2000) break;  // never reached: the benchmark reports in_contact = 0
+  }
+  return steps;
 }
 
-void contactSteps(benchmark::State& state, double offset_m) {
-  const auto spec = pegRing();
-  sim::World world = pressedWorld(spec, offset_m);
+void stepRate(benchmark::State& state, sim::World& world) {
   for (auto _ : state) world.step();
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * spec.dt_s, benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(state.iterations()) * world.spec().dt_s, benchmark::Counter::kIsRate);
   state.counters["in_contact"] = world.groundTruth().tool_in_contact ? 1 : 0;
 }
 
-void BM_PegOnRingTop(benchmark::State& state) { contactSteps(state, 0.003); }
-void BM_PegInHole(benchmark::State& state) { contactSteps(state, 0.0005); }
+// Args: offset (µm), press force (N). 3000 µm lands on the ring top; 500 µm goes in and presses on the table.
+void BM_PegPressed(benchmark::State& state) {
+  sim::World world(pegRing(), 1);
+  guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
+  stepRate(state, world);
+}
+
+// Free motion 3 mm above the ring top (transfer between attempts): no tool contact.
+void BM_PegAboveRing(benchmark::State& state) {
+  sim::World world(pegRing(), 1);
+  Eigen::Isometry3d flange = world.groundTruth().ring_pose;
+  flange.translation() += Eigen::Vector3d(0.002, 0, 0.003) - world.flangeToToolTip().translation();
+  world.resetFlange(flange);
+  long long i = 0;
+  for (auto _ : state) {
+    Eigen::Isometry3d target = flange;
+    target.translation().x() += 0.004 * std::sin(1e-3 * static_cast<double>(++i));
+    world.commandFlangePose(target);
+    world.step();
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
 
 void BM_WorldBuild(benchmark::State& state) {
   const auto spec = pegRing();
@@ -52,17 +84,32 @@ void BM_WorldBuild(benchmark::State& state) {
   }
 }
 
-// One whole descent-and-settle as the experiments run it (world built each time).
+// One decision as the task makes it, world built each time: descent from 3 mm above, guard, 6 N
+// press, 0.1 s settle. Arg: offset (µm).
+void BM_TaskAttempt(benchmark::State& state) {
+  const auto spec = pegRing();
+  long long steps = 0;
+  for (auto _ : state) {
+    sim::World world(spec, 1);
+    steps += guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), 6.0, 100);
+  }
+  state.counters["steps_per_attempt"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+// One `harness probe` descent-and-settle (world built each time).
 void BM_ProbeAttempt(benchmark::State& state) {
   const auto spec = pegRing();
   long long steps = 0;
   for (auto _ : state) steps += sim::runProbe(spec, 1, Eigen::Vector2d(0.002, 0.001)).steps;
   state.counters["steps_per_attempt"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
-BENCHMARK(BM_PegOnRingTop)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PegInHole)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TaskAttempt)->Arg(3000)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProbeAttempt)->Unit(benchmark::kMillisecond);

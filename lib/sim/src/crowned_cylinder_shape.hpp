@@ -29,6 +29,15 @@ class CrownedCylinderShape : public btConvexInternalAabbCachingShape {
 
   /// How far the rim of the end face stands above the apex: r² / (R + sqrt(R² - r²)).
   double crownHeightM() const;
+  /// The cap's sphere (body frame) and radius (margin included). The whole shape lies inside that
+  /// ball when R ≥ h + r²/(4h) (the top rim's distance from the centre is then ≤ R): a cheap bound.
+  btVector3 capCentre() const { return {0, 0, sphere_centre_z_}; }
+  double capRadiusM() const { return crown_radius_m_; }
+  double radiusM() const { return radius_m_; }
+  double halfHeightM() const { return half_height_m_; }
+  bool containedInCapBall() const {
+    return crown_radius_m_ >= half_height_m_ + radius_m_ * radius_m_ / (4.0 * half_height_m_);
+  }
 
  private:
   double radius_m_, half_height_m_, crown_radius_m_;

@@ -11,11 +11,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// An annular sector between angles a0 and a1: flat inner face at distance r_in (so the hole is a
-// polygon whose flats touch the nominal circle), outer corners on r_out, optional 45° chamfer.
+// An annular sector between angles a0 and a1: a flat inner face whose corners lie at r_in, outer
+// corners on r_out, optional 45° chamfer. The hole is a polygon whose flats (at r_in cos(half)) and
+// corners (at r_in) straddle the nominal radius r by the same amount, r_in (1 + cos(half)) / 2 = r:
+// flats on the circle would leave the corners the whole polygon error further out, and the landing
+// at 1.2 mm offset towards a corner would rest on a sliver narrower than the collision margins.
 std::vector<double> sectorPoints(const RingSpec& ring, double a0, double a1) {
   const double half = 0.5 * (a1 - a0);
-  const double r_in = 0.5 * ring.inner_diameter_m / std::cos(half);
+  const double r_in = ring.inner_diameter_m / (1.0 + std::cos(half));
   const double r_out = 0.5 * ring.outer_diameter_m;
   const double c = ring.chamfer_m / std::cos(half);
   std::vector<double> pts;
@@ -53,8 +56,10 @@ RingShape makeRingShape(const RingSpec& ring, double margin_m, ShapeStore& store
     hull.compute(pts.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(pts.size() / 3), margin_m, 0);
     auto* piece = store.make<btConvexHullShape>();
     for (int v = 0; v < hull.vertices.size(); ++v) piece->addPoint(hull.vertices[v], false);
-    piece->recalcLocalAabb();
+    // Margin first: the cached bounding box includes it, and Bullet's default (4 cm) would make every
+    // piece's box overlap the table and the peg.
     piece->setMargin(margin_m);
+    piece->recalcLocalAabb();
     staging->addChildShape(btTransform::getIdentity(), piece);
     masses.push_back(1.0);
   }

@@ -106,6 +106,8 @@ void World::Impl::buildRing(std::mt19937_64& rng) {
     pose.translation() += Eigen::Vector3d(dx, dy, 0);
   }
   ring_to_body = ring_shape.ring_to_body;
+  // 10 µm: pairs farther apart than that carry only speculative points, which are not solved.
+  if (spec.contact.prune_ring_pieces) ring_collision = detail::registerRingCollision(*dispatcher, ring_shape.shape, 1e-5);
   ring = addBody(ring_shape.shape, r.mass_kg, detail::toBt(pose) * ring_to_body, r.material, &ring_shape.inertia);
 }
 

@@ -9,6 +9,7 @@
 
 #include "contact_law.hpp"
 #include "ft_sensor_model.hpp"
+#include "ring_collision.hpp"
 #include "shapes.hpp"
 #include "sim/world.hpp"
 
@@ -40,7 +41,9 @@ struct World::Impl {
   long long steps = 0;
 
   // Declaration order is destruction order reversed: the dynamics world goes first, while the
-  // bodies, broadphase and dispatcher it refers to are still alive.
+  // bodies, broadphase and dispatcher it refers to are still alive; the ring's collision create
+  // functions (and the prisms their algorithms read) outlive all of them.
+  std::vector<std::unique_ptr<detail::RingCollisionCreateFunc>> ring_collision;
   std::unique_ptr<btDefaultCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btBroadphaseInterface> broadphase;

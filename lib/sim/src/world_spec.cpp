@@ -112,6 +112,7 @@ void parseSections(const JsonReader& root, WorldSpec& w) {
     w.contact.margin_m = r.inRange("margin_m", 1e-6, 2e-4, w.contact.margin_m);
     w.contact.hc_exponent = r.inRange("hc_exponent", 1.0, 3.0, w.contact.hc_exponent);
     w.contact.hc_min_penetration_m = r.inRange("hc_min_penetration_m", 1e-9, 1e-3, w.contact.hc_min_penetration_m);
+    w.contact.prune_ring_pieces = r.boolean("prune_ring_pieces", w.contact.prune_ring_pieces);
     r.finish();
   }
   if (root.has("sensor")) {

@@ -38,6 +38,9 @@ struct ContactSpec {
   double margin_m = 1e-4;          ///< Bullet collision margin on every shape (≤ 0.2 mm)
   double hc_exponent = 1.5;        ///< n of the Hunt–Crossley law
   double hc_min_penetration_m = 1e-6;  ///< δ floor for the linearised HC stiffness k δⁿ⁻¹
+  /// Tool–ring narrow phase: run GJK only on the ring pieces the tool can reach (separating-plane
+  /// tests, see lib/sim/README.md); false = Bullet's bounding-box compound algorithm.
+  bool prune_ring_pieces = true;
 };
 
 struct TableSpec {
