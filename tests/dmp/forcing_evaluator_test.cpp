@@ -56,6 +56,27 @@ TEST_CASE("forcing evaluator equals the full sum of eq 4 and 5 under the transfo
   CHECK(worst < 1e-14);
 }
 
+TEST_CASE("forcing evaluator stays finite and exact for a basis file with very uneven widths") {
+  // Widths from 1 to 1e6: near s = 0 some exponents fall far below the cell owner's (exp(+600) and
+  // more would overflow), so those cells shift by the window's minimum instead.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> log_width(0.0, 6.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Case c = randomCase(12, 4.0, 3, rng);
+    for (int i = 0; i < 12; ++i) c.basis.widths(i) = std::pow(10.0, log_width(rng));
+    dmp::ForcingEvaluator evaluator(c.basis, c.weights, c.transform);
+    Eigen::VectorXd out(3);
+    for (double s : phases(4.0)) {
+      evaluator.evaluate(s, out.data());
+      const Eigen::VectorXd expected = dmp_test::referenceForcing(c.basis, c.weights, c.transform, s);
+      const double scale = dmp_test::forcingScale(c.weights, c.transform, s);
+      INFO("trial " << trial << " s " << s);
+      REQUIRE(out.allFinite());
+      REQUIRE((out - expected).norm() <= 1e-12 * scale + 1e-300);
+    }
+  }
+}
+
 TEST_CASE("forcing evaluator gives the same bits for pairs and singles in any order") {
   std::mt19937_64 rng(9);
   const Case c = randomCase(50, 4.0, 3, rng);

@@ -70,11 +70,14 @@ BasisEvaluator::BasisEvaluator(const BasisSpec& basis, double exponent_cutoff) {
   cell_upper_[n] = 0.0;
   first_.resize(n);
   count_.resize(n);
+  lead_.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
     const double lo = cell_upper_[i + 1], hi = cell_upper_[i];
     int first = i, last = i;
     for (int j = 0; j < n; ++j) {
-      if (minExponentGap(lo, hi, centers_[j], widths_[j], centers_[i], widths_[i]) <= exponent_cutoff) {
+      const double gap = minExponentGap(lo, hi, centers_[j], widths_[j], centers_[i], widths_[i]);
+      lead_[i] = std::max(lead_[i], -gap);
+      if (gap <= exponent_cutoff) {
         first = std::min(first, j);
         last = std::max(last, j);
       }

@@ -14,6 +14,10 @@ constexpr int kStackRows = 16;  // D + 1 up to this: the sums live on the stack
 // Terms more than exp(-34) = 1.7e-15 below the cell owner's are dropped: the forcing stays within
 // 1e-14 relative of the full sum (tested), and windows of 50 bases fit 16 lanes instead of 20.
 constexpr double kExponentCutoff = 34.0;
+// exp(600) = 4e260: window sums of such terms stay finite. Cells whose exponents can lead the
+// owner's by more shift by the window's minimum instead (a per-evaluation min; never needed for
+// makeBasis() bases).
+constexpr double kMaxLead = 600.0;
 
 // For each of `phases` phases s[p] sharing one window (length a multiple of kLanes):
 //   acc[p rows + r] = sum_j psi_pj m[j rows + r],   psi_pj = exp(own[p] - h_j (s[p] - c_j)^2).
@@ -72,12 +76,14 @@ ForcingEvaluator::ForcingEvaluator(const BasisSpec& basis, const Eigen::MatrixXd
   // terms are tiny but exact), else into the zero padding.
   first_.resize(n);
   count_.resize(n);
+  shift_by_min_.resize(n);
   int widest = 0;
   for (int cell = 0; cell < n; ++cell) {
     const BasisWindow w = basis_.cellWindow(cell);
     const int count = (w.count + kLanes - 1) / kLanes * kLanes;
     first_[cell] = std::max(0, std::min(w.first, n - count));
     count_[cell] = count;
+    shift_by_min_[cell] = basis_.cellLead(cell) > kMaxLead;
     widest = std::max(widest, count);
   }
   psi_.resize(static_cast<std::size_t>(2 * widest));
@@ -103,17 +109,24 @@ void ForcingEvaluator::evaluate(const double* s, double* const* out, int phases)
   }
   const int first = first_[cell[0]], rows = dimension_ + 1;
   // Exponents relative to the cell owner's: its term is exactly 1, so the normalization never
-  // underflows (s -> 0 in run-on), and no term can overflow (the owner is within a cell of s).
+  // underflows (s -> 0 in run-on), and no term can overflow (no exponent falls more than kMaxLead
+  // below it in this cell; where one could, relative to the window's smallest instead).
+  const int count = count_[cell[0]];
   double own_exponent[2];
   for (int p = 0; p < phases; ++p) {
     const double own_delta = s[p] - centers_[cell[0]];
     own_exponent[p] = widths_[cell[0]] * own_delta * own_delta;
+    if (shift_by_min_[cell[0]])
+      for (int j = first; j < first + count; ++j) {
+        const double delta = s[p] - centers_[j];
+        own_exponent[p] = std::min(own_exponent[p], widths_[j] * delta * delta);
+      }
   }
   double stack_sums[2 * kStackRows];
   double* sums = rows <= kStackRows ? stack_sums : scratch_.data();
   windowSums(centers_.data() + first, widths_.data() + first,
              transformed_.data() + static_cast<std::ptrdiff_t>(first) * rows, rows, s, own_exponent, phases,
-             count_[cell[0]], psi_.data(), sums);
+             count, psi_.data(), sums);
   for (int p = 0; p < phases; ++p) {
     const double scale = s[p] / sums[p * rows + dimension_];
     for (int r = 0; r < dimension_; ++r) out[p][r] = scale * sums[p * rows + r];

@@ -63,12 +63,16 @@ class BasisEvaluator {
   }
   /// The bases that matter anywhere in `cell` (exponent within the cutoff of the cell owner's).
   BasisWindow cellWindow(int cell) const { return {first_[cell], count_[cell]}; }
+  /// How far any basis's exponent can fall below the cell owner's within `cell` (>= 0). Small for
+  /// makeBasis() bases; a basis file with very uneven widths can make it large.
+  double cellLead(int cell) const { return lead_[cell]; }
   const double* centers() const { return centers_.data(); }
   const double* widths() const { return widths_.data(); }
 
  private:
   std::vector<double> centers_, widths_, cell_upper_;  // cell i covers (cell_upper_[i+1], cell_upper_[i]]
   std::vector<int> first_, count_;
+  std::vector<double> lead_;
   int max_window_ = 0;
 };
 

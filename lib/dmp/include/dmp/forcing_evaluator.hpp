@@ -35,6 +35,7 @@ class ForcingEvaluator {
   std::vector<double> centers_, widths_;  // the basis, padded at the end
   std::vector<double> transformed_;   // (M W; 1...1), (D+1) x N column-major, padded with zeros
   std::vector<int> first_, count_;    // per cell: the window rounded up to whole SIMD registers
+  std::vector<char> shift_by_min_;    // per cell: exponents could overflow relative to the owner's
   std::vector<double> psi_, scratch_;  // sized once
   int dimension_ = 0;
   int cell_hint_ = 0;
