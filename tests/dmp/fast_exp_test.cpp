@@ -19,10 +19,11 @@ TEST_CASE("inline exp matches std exp within 2 ulp on the non-positive axis") {
   CHECK(dmp::detail::fastExpNonPositive(-1000.0) == 0.0);
 }
 
-TEST_CASE("batched exp matches std exp within 3 ulp on the non-positive axis") {
+TEST_CASE("batched exp matches std exp within 3 ulp from -708 to 700") {
   // Covers both clones' loop bodies and remainders: odd lengths, and whichever clone this CPU runs.
   std::vector<double> x;
   for (int i = 0; i <= 200001; ++i) x.push_back(-708.0 * i / 200001.0 - 1e-3 * (i % 7 == 0 ? 0 : 1));
+  for (int i = 1; i <= 7000; ++i) x.push_back(0.1 * i - 1e-4 * (i % 3));  // leads up to +700
   x.push_back(0.0);
   std::vector<double> y = x;
   dmp::detail::expBatch(y.data(), static_cast<int>(y.size()));

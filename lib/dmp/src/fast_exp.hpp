@@ -48,12 +48,12 @@ inline double fastExpNonPositive(double x) {
   return (t + t * q) * scale;
 }
 
-/// exp(x[i]) in place for a batch, x <= 0 (values below -708 give exp(-708) ~ 3e-308, i.e. nothing
-/// next to a term of order 1). No table and no branch, so the compiler vectorizes the loop (GCC needs
+/// exp(x[i]) in place for a batch, x <= 700 (values below -708 give exp(-708) ~ 3e-308, i.e. nothing
+/// next to a term of order 1; the forcing evaluator's exponents reach at most +600). No table and no branch, so the compiler vectorizes the loop (GCC needs
 /// -fno-trapping-math for the clamp; lib/dmp/CMakeLists.txt sets it): x = k ln2 + r, |r| <= ln2/2,
 /// exp(r) from its degree-12 Taylor polynomial in Estrin's form (truncation < 2e-16 relative), 2^k
 /// assembled in the exponent bits from the rounding constant's low bits. Within 3 ulp of std::exp
-/// on [-708, 0] (tested).
+/// on [-708, 700] (tested).
 inline void fastExpBatch(double* x, int n) {
   constexpr double kInvLn2 = 1.4426950408889634;
   constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
