@@ -10,9 +10,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # ccache, when present, shares objects between build directories (release, asan, per-developer trees).
+# With precompiled headers ccache caches only under this sloppiness (it cannot see the PCH's macros; no
+# file of this project uses __DATE__ or __TIME__); without it, it would compile every PCH user uncached.
 find_program(SKILL_CCACHE ccache)
 if(SKILL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${SKILL_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${SKILL_CCACHE})
 endif()
 
 option(SKILL_WERROR "Treat warnings as errors (on in CI)" OFF)
@@ -22,6 +24,7 @@ option(SKILL_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SkillWarnings)
+include(SkillPch)
 include(SkillDependencies)
 include(SkillLibrary)
 

@@ -28,9 +28,11 @@ bench: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/tests/bench/bench_*; do echo "== $$b"; $$b; done
 
+# Without precompiled headers: besides the sanitizers, this tree checks that every file includes what it uses
+# (the PCH force-includes nlohmann/json, Eigen and Catch2 everywhere else).
 sanitize: deps
 	@cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF \
-	  -DSKILL_WERROR=$(WERROR) >/dev/null
+	  -DSKILL_PCH=OFF -DSKILL_WERROR=$(WERROR) >/dev/null
 	@cmake --build build/asan -j $(JOBS)
 	@cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 

@@ -12,9 +12,14 @@ add_custom_target(harness_version
 
 add_library(harness_cli STATIC ${harness_sources} ${version_cpp})
 add_dependencies(harness_cli harness_version)
+# Rewritten after every commit: keep it a one-line compile, without the precompiled header.
+set_source_files_properties(${version_cpp} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(harness_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(harness_cli PUBLIC skill::common skill::tasks CLI11::CLI11)
+# PIC like the libraries, so it can reuse their precompiled header.
+set_target_properties(harness_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 skill_set_warnings(harness_cli)
+skill_use_pch(harness_cli LIBRARY)
 
 add_executable(harness main.cpp)
 target_link_libraries(harness PRIVATE harness_cli)

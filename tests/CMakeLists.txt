@@ -1,9 +1,33 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# One Catch2 main for every test binary, compiled once.
+# One Catch2 main for every test binary, compiled once. It is Catch's own runner: no optimisation needed,
+# and at -O3 it was the single most expensive file of the build.
 add_library(skill_catch_main STATIC catch_main.cpp)
 target_link_libraries(skill_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(skill_catch_main PRIVATE -O0)
+
+# What every test translation unit is compiled with (also the PCH owner below, whose flags must match).
+function(skill_test_compile_settings target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Tests find worlds/, experiments/ and test data through these, never through the working directory.
+  target_compile_definitions(${target} PRIVATE
+    SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKILL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SKILL_HARNESS_EXE="$<TARGET_FILE:harness>")
+  skill_set_warnings(${target})
+  # Test code is compiled at -O1, the libraries under test keep the build type's flags (-O3 in Release).
+  # Measured: the test files' compile CPU fell by 23 %, the suite's run time did not change (it is spent in
+  # the libraries). Not in Debug, where -O0 is wanted for the debugger.
+  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+endfunction()
+
+# Owner of the tests' precompiled header (Catch2, nlohmann/json, Eigen); see cmake/SkillPch.cmake.
+if(SKILL_PCH)
+  add_library(skill_test_pch OBJECT support/pch_owner.cpp)
+  target_link_libraries(skill_test_pch PRIVATE Catch2::Catch2 skill::common)
+  skill_test_compile_settings(skill_test_pch)
+  skill_use_pch(skill_test_pch TEST)
+endif()
 
 # skill_add_test_dir(<dir> LIBS <targets>...): every tests/<dir>/*.cpp becomes part of test_<dir>;
 # every TEST_CASE is its own ctest test.
@@ -15,12 +39,8 @@ function(skill_add_test_dir dir)
   endif()
   add_executable(test_${dir} ${sources})
   target_link_libraries(test_${dir} PRIVATE skill_catch_main ${ARG_LIBS})
-  target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Tests find worlds/, experiments/ and test data through these, never through the working directory.
-  target_compile_definitions(test_${dir} PRIVATE
-    SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKILL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    SKILL_HARNESS_EXE="$<TARGET_FILE:harness>")
-  skill_set_warnings(test_${dir})
+  skill_test_compile_settings(test_${dir})
+  skill_use_pch(test_${dir} TEST)
   catch_discover_tests(test_${dir} TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir})
 endfunction()
 
