@@ -94,7 +94,8 @@ BatchReport runBatch(const BatchOptions& o, const RunFunction& run_one, std::ost
   wanted.shard = shard;
   BatchOptions opts = o;
   if (opts.out_dir.empty()) opts.out_dir = (fs::path("out") / tasks::parseExperimentSpec(wanted.source).name).string();
-  makePlan(wanted.source, wanted.seeds);  // validate every sweep point before touching --out
+  wanted.sweep_order = sweepOrderInFile(wanted.source);
+  makePlan(wanted.source, wanted.seeds, wanted.sweep_order);  // validate every sweep point before touching --out
   fs::create_directories(fs::path(opts.out_dir) / "runs");
   const Manifest manifest = settleManifest(opts, wanted);
   const BatchPlan plan = planFromManifest(manifest);

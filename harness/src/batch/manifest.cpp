@@ -12,13 +12,15 @@ using common::Json;
 Json toJson(const Manifest& m) {
   Json seeds = Json::array();
   for (const auto s : m.seeds) seeds.push_back(s);
-  return {{"kind", "batch"},
-          {"experiment_path", m.source.path},
-          {"world_path", m.source.world_path},
-          {"seeds", seeds},
-          {"shard", {{"index", m.shard.index}, {"count", m.shard.count}}},
-          {"experiment", m.source.experiment},
-          {"world", m.source.world}};
+  Json j = {{"kind", "batch"},
+            {"experiment_path", m.source.path},
+            {"world_path", m.source.world_path},
+            {"seeds", seeds},
+            {"shard", {{"index", m.shard.index}, {"count", m.shard.count}}},
+            {"experiment", m.source.experiment},
+            {"world", m.source.world}};
+  if (!m.sweep_order.empty()) j["sweep_order"] = m.sweep_order;
+  return j;
 }
 
 Manifest manifestFromJson(const Json& j, const std::string& path) {
@@ -41,6 +43,7 @@ Manifest manifestFromJson(const Json& j, const std::string& path) {
   m.source.world = r.raw("world");
   if (!m.source.experiment.is_object()) throw r.error("experiment", "expected the experiment document");
   if (!m.source.world.is_object()) throw r.error("world", "expected the world document");
+  if (r.has("sweep_order")) m.sweep_order = r.strings("sweep_order");
   r.finish();
   return m;
 }
@@ -65,6 +68,6 @@ std::string batchDifference(const Manifest& a, const Manifest& b) {
   return "";
 }
 
-BatchPlan planFromManifest(const Manifest& m) { return makePlan(m.source, m.seeds); }
+BatchPlan planFromManifest(const Manifest& m) { return makePlan(m.source, m.seeds, m.sweep_order); }
 
 }  // namespace harness::batch

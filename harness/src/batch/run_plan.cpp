@@ -1,8 +1,10 @@
 #include "harness/batch/run_plan.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
+#include "common/json_key_order.hpp"
 #include "tasks/peg_ring/records.hpp"
 
 namespace harness::batch {
@@ -35,9 +37,25 @@ std::vector<std::uint64_t> batchSeeds(const tasks::ExperimentSpec& base, const s
   return seeds;
 }
 
-BatchPlan makePlan(const tasks::ExperimentSource& source, const std::vector<std::uint64_t>& seeds) {
+std::vector<std::string> sweepOrderInFile(const tasks::ExperimentSource& source) {
+  const auto it = source.experiment.find("sweep");
+  if (it == source.experiment.end() || !it->is_object()) return {};
+  std::vector<std::string> keys;
+  for (const auto& axis : it->items()) keys.push_back(axis.key());
+  return common::arrangeInOrder(keys, common::keysInFileOrder(source.path, "/sweep"));
+}
+
+BatchPlan makePlan(const tasks::ExperimentSource& source, const std::vector<std::uint64_t>& seeds,
+                   const std::vector<std::string>& sweep_order) {
   BatchPlan plan;
   plan.base = tasks::parseExperimentSpec(source);
+  // The spec's axes are sorted by key (common::Json objects are); the stable sort keeps that for axes the
+  // order does not name.
+  const auto rank = [&](const tasks::SweepAxis& a) {
+    return std::find(sweep_order.begin(), sweep_order.end(), a.key) - sweep_order.begin();
+  };
+  std::stable_sort(plan.base.sweep.begin(), plan.base.sweep.end(),
+                   [&](const tasks::SweepAxis& a, const tasks::SweepAxis& b) { return rank(a) < rank(b); });
   std::map<std::string, std::string> owner;  // run id -> group name, to catch file-name collisions
   for (const auto& point : tasks::expandSweep(plan.base)) {
     RunGroup group{point.name, point.assignments,

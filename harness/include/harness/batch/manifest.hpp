@@ -20,6 +20,9 @@ struct Manifest {
   tasks::ExperimentSource source;  ///< paths absolute
   std::vector<std::uint64_t> seeds;
   Shard shard;
+  /// The sweep's axes in the order the experiment file writes them (the documents above keep keys sorted).
+  /// Empty in files written before it was recorded: those batches were planned in sorted order, and still are.
+  std::vector<std::string> sweep_order;
 };
 
 common::Json toJson(const Manifest& m);
@@ -32,10 +35,11 @@ Manifest readManifest(const std::string& result_dir);
 void writeManifest(const std::string& result_dir, const Manifest& m);
 
 /// The first of "experiment", "world", "seeds" in which the two batches differ; "" when they are the
-/// same batch (shards may differ).
+/// same batch (shards may differ). The sweep order is not compared: a resume continues the batch in the
+/// order it was started with, which its manifest records.
 std::string batchDifference(const Manifest& a, const Manifest& b);
 
-/// The plan of the batch the manifest describes.
+/// The plan of the batch the manifest describes (sweep axes in its sweep_order).
 BatchPlan planFromManifest(const Manifest& m);
 
 }  // namespace harness::batch

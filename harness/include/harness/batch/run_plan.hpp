@@ -43,6 +43,14 @@ std::vector<std::uint64_t> batchSeeds(const tasks::ExperimentSpec& base, const s
 
 /// Expands the sweep of `source` and validates every point's spec up front, so a bad sweep value fails
 /// before any run starts. Throws common::InputError (also when two groups map to the same run id).
-BatchPlan makePlan(const tasks::ExperimentSource& source, const std::vector<std::uint64_t>& seeds);
+/// The axes are taken in `sweep_order` (see sweepOrderInFile); axes it does not name follow in sorted
+/// order, which is all of them when it is empty.
+BatchPlan makePlan(const tasks::ExperimentSource& source, const std::vector<std::uint64_t>& seeds,
+                   const std::vector<std::string>& sweep_order = {});
+
+/// The sweep's axes in the order the experiment file `source.path` writes them. The parsed documents
+/// (common::Json) keep keys sorted, so the file is read again for its order; an axis the file does not
+/// hold (a whole `sweep` given by --set) comes after, sorted.
+std::vector<std::string> sweepOrderInFile(const tasks::ExperimentSource& source);
 
 }  // namespace harness::batch
