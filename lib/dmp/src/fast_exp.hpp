@@ -9,14 +9,7 @@
 #include <cstdint>
 #include <cstring>
 
-// Hot loops marked with this are compiled twice on x86-64 ELF builds, for AVX2 and for the baseline,
-// and the loader picks one for the CPU. Without FMA in the AVX2 clone both round every operation
-// alike, so results are bit-identical on every x86-64 CPU.
-#if defined(__x86_64__) && defined(__ELF__) && (defined(__clang__) ? __clang_major__ >= 14 : defined(__GNUC__))
-#define DMP_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define DMP_SIMD_CLONES
-#endif
+#include "simd.hpp"
 
 namespace dmp::detail {
 

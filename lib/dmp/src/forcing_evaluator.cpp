@@ -9,7 +9,7 @@
 namespace dmp {
 namespace {
 
-constexpr int kLanes = 4;       // windows are padded to a multiple of this (one AVX2 register of doubles)
+using detail::kLanes;  // windows are padded to a multiple of this (one AVX register of doubles)
 constexpr int kStackRows = 16;  // D + 1 up to this: the sums live on the stack
 // Terms more than exp(-34) = 1.7e-15 below the cell owner's are dropped: the forcing stays within
 // 1e-14 relative of the full sum (tested), and windows of 50 bases fit 16 lanes instead of 20.
@@ -19,36 +19,56 @@ constexpr double kExponentCutoff = 34.0;
 // makeBasis() bases).
 constexpr double kMaxLead = 600.0;
 
-// For each of `phases` phases s[p] sharing one window (length a multiple of kLanes):
-//   acc[p rows + r] = sum_j psi_pj m[j rows + r],   psi_pj = exp(own[p] - h_j (s[p] - c_j)^2).
-// The hot loop of a rollout step (AVX2 and baseline clones, see fast_exp.hpp).
-DMP_SIMD_CLONES void windowSums(const double* c, const double* h, const double* m, int rows, const double* s,
-                const double* own_exponent, int phases, int count, double* psi, double* acc) {
-  for (int p = 0; p < phases; ++p)
-    for (int j = 0; j < count; ++j) {
-      const double delta = s[p] - c[j];
-      psi[p * count + j] = own_exponent[p] - h[j] * delta * delta;
+// The window sums for P phases s[p] sharing one window of `count` bases (a multiple of kLanes):
+//   acc[p rows + r] = sum_j psi_pj m[j rows + r],   psi_pj = exp(own[p] - h_j (s[p] - c_j)^2),
+// then out[p][r] = s[p] acc[p rows + r] / acc[p rows + D] (D = rows - 1). All exponents first, one
+// exp batch over them, then the sums: the exps are independent work that the vectorizer and the
+// core overlap best this way (feeding each block's exps straight into its sums measured 25 % slower).
+// (__restrict: no two arrays overlap, which spares the vectorizer its run-time overlap checks.)
+template <int P>
+inline __attribute__((always_inline)) void windowForcing(const double* __restrict c, const double* __restrict h,
+                                                         const double* __restrict m, int rows, const double* s,
+                                                         const double* own, int count, double* __restrict psi,
+                                                         double* __restrict acc, double* const* out) {
+  double* psi1 = psi + count;
+  for (int j = 0; j < count; ++j) {
+    const double delta0 = s[0] - c[j];
+    psi[j] = own[0] - h[j] * delta0 * delta0;
+    if (P == 2) {
+      const double delta1 = s[1] - c[j];
+      psi1[j] = own[1] - h[j] * delta1 * delta1;
     }
-  detail::fastExpBatch(psi, phases * count);  // one batch: more independent work per loop
-  for (int p = 0; p < phases; ++p, psi += count, acc += rows) {
+  }
+  detail::fastExpBatch(psi, P * count);
+  const int D = rows - 1;
+  for (int p = 0; p < P; ++p, psi += count, acc += rows) {
     if (rows == kLanes) {  // D = 3 plus the normalization row: one register per basis
-      using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+      using detail::Lanes;
       Lanes even = {}, odd = {};  // two chains: half the latency of the adds
       for (int j = 0; j < count; j += 2) {
-        Lanes a, b;
-        std::memcpy(&a, m + j * kLanes, sizeof a);
-        std::memcpy(&b, m + (j + 1) * kLanes, sizeof b);
-        even += psi[j] * a;
-        odd += psi[j + 1] * b;
+        even += psi[j] * detail::loadLanes(m + j * kLanes);
+        odd += psi[j + 1] * detail::loadLanes(m + (j + 1) * kLanes);
       }
       const Lanes sum = even + odd;
-      std::memcpy(acc, &sum, sizeof sum);
+      const double scale = s[p] / sum[D];
+      for (int r = 0; r < 3; ++r) out[p][r] = scale * sum[r];
     } else {
       std::fill(acc, acc + rows, 0.0);
       for (int j = 0; j < count; ++j)
         for (int r = 0; r < rows; ++r) acc[r] += psi[j] * m[j * rows + r];
+      const double scale = s[p] / acc[D];
+      for (int r = 0; r < D; ++r) out[p][r] = scale * acc[r];
     }
   }
+}
+
+// The hot loop of a rollout step, cloned per instruction set (simd.hpp). psi: 2 count doubles;
+// acc: 2 rows doubles (used for D != 3).
+DMP_SIMD_CLONES void windowForcing(const double* c, const double* h, const double* m, int rows, const double* s,
+                                   const double* own, int phases, int count, double* psi, double* acc,
+                                   double* const* out) {
+  if (phases == 2) windowForcing<2>(c, h, m, rows, s, own, count, psi, acc, out);
+  else windowForcing<1>(c, h, m, rows, s, own, count, psi, acc, out);
 }
 
 }  // namespace
@@ -90,33 +110,35 @@ ForcingEvaluator::ForcingEvaluator(const BasisSpec& basis, const Eigen::MatrixXd
   if (dimension_ + 1 > kStackRows) scratch_.resize(static_cast<std::size_t>(2 * (dimension_ + 1)));
 }
 
-void ForcingEvaluator::evaluate(double s, double* out) { evaluate(&s, &out, 1); }
-
-void ForcingEvaluator::evaluate(double s1, double* out1, double s2, double* out2) {
-  const double s[2] = {s1, s2};
-  double* out[2] = {out1, out2};
-  evaluate(s, out, 2);
+void ForcingEvaluator::evaluate(double s, double* out) {
+  cell_hint_ = basis_.cellOf(s, cell_hint_);
+  evaluateInCell(cell_hint_, &s, &out, 1);
 }
 
-void ForcingEvaluator::evaluate(const double* s, double* const* out, int phases) {
+void ForcingEvaluator::evaluate(double s1, double* out1, double s2, double* out2) {
   // Phases in one cell share a window and one pass; otherwise one pass each.
-  int cell[2] = {0, 0};
-  for (int p = 0; p < phases; ++p) cell_hint_ = cell[p] = basis_.cellOf(s[p], cell_hint_);
-  if (phases == 2 && cell[0] != cell[1]) {
-    evaluate(s, out, 1);
-    evaluate(s + 1, out + 1, 1);
-    return;
+  const int cell1 = basis_.cellOf(s1, cell_hint_);
+  cell_hint_ = basis_.cellOf(s2, cell1);
+  const double s[2] = {s1, s2};
+  double* out[2] = {out1, out2};
+  if (cell1 == cell_hint_) {
+    evaluateInCell(cell1, s, out, 2);
+  } else {
+    evaluateInCell(cell1, s, out, 1);
+    evaluateInCell(cell_hint_, s + 1, out + 1, 1);
   }
-  const int first = first_[cell[0]], rows = dimension_ + 1;
+}
+
+void ForcingEvaluator::evaluateInCell(int cell, const double* s, double* const* out, int phases) {
   // Exponents relative to the cell owner's: its term is exactly 1, so the normalization never
   // underflows (s -> 0 in run-on), and no term can overflow (no exponent falls more than kMaxLead
   // below it in this cell; where one could, relative to the window's smallest instead).
-  const int count = count_[cell[0]];
+  const int first = first_[cell], count = count_[cell], rows = dimension_ + 1;
   double own_exponent[2];
   for (int p = 0; p < phases; ++p) {
-    const double own_delta = s[p] - centers_[cell[0]];
-    own_exponent[p] = widths_[cell[0]] * own_delta * own_delta;
-    if (shift_by_min_[cell[0]])
+    const double own_delta = s[p] - centers_[cell];
+    own_exponent[p] = widths_[cell] * own_delta * own_delta;
+    if (shift_by_min_[cell])
       for (int j = first; j < first + count; ++j) {
         const double delta = s[p] - centers_[j];
         own_exponent[p] = std::min(own_exponent[p], widths_[j] * delta * delta);
@@ -124,13 +146,9 @@ void ForcingEvaluator::evaluate(const double* s, double* const* out, int phases)
   }
   double stack_sums[2 * kStackRows];
   double* sums = rows <= kStackRows ? stack_sums : scratch_.data();
-  windowSums(centers_.data() + first, widths_.data() + first,
-             transformed_.data() + static_cast<std::ptrdiff_t>(first) * rows, rows, s, own_exponent, phases,
-             count, psi_.data(), sums);
-  for (int p = 0; p < phases; ++p) {
-    const double scale = s[p] / sums[p * rows + dimension_];
-    for (int r = 0; r < dimension_; ++r) out[p][r] = scale * sums[p * rows + r];
-  }
+  windowForcing(centers_.data() + first, widths_.data() + first,
+                transformed_.data() + static_cast<std::ptrdiff_t>(first) * rows, rows, s, own_exponent, phases,
+                count, psi_.data(), sums, out);
 }
 
 }  // namespace dmp

@@ -9,6 +9,7 @@
 #include "dmp/forcing_transform.hpp"
 #include "fast_exp.hpp"
 #include "integration.hpp"
+#include "simd.hpp"
 
 namespace dmp {
 namespace {
@@ -114,11 +115,13 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   gain_ = options.phase_stop_gain_per_m2;
   const Eigen::Index D = spec.dimension();
   x_ = start_;
-  v_ = Eigen::VectorXd::Zero(D);
   xd_ = Eigen::VectorXd::Zero(D);
-  f0_.resize(D);
-  f1_.resize(D);
-  f2_.resize(D);
+  const auto padded = static_cast<std::size_t>((D + detail::kLanes - 1) / detail::kLanes * detail::kLanes);
+  x_pad_.assign(padded, 0.0);
+  goal_pad_.assign(padded, 0.0);
+  std::copy(x_.data(), x_.data() + D, x_pad_.begin());
+  std::copy(goal_.data(), goal_.data() + D, goal_pad_.begin());
+  for (auto* buffer : {&v_pad_, &f0_, &f1_, &f2_}) buffer->assign(padded, 0.0);
 }
 
 inline double Rollout::phaseAt(double phase_time_s) const {
@@ -149,19 +152,24 @@ void Rollout::advance(double dt_s, double tau_factor) {
   const double dt_phase = slowed ? dt_s / tau_factor : dt_s;
   const double h = dt_phase * inv_tau_;
   const Eigen::Index D = x_.size();
+  const int padded = static_cast<int>(x_pad_.size());
   if (cached_f0_time_ != t_phase_) forcing_.evaluate(phaseAt(t_phase_), f0_.data());
   if (integrator_ == Integrator::rk4) {
     forcing_.evaluate(phaseAt(t_phase_ + 0.5 * dt_phase), f1_.data(), phaseAt(t_phase_ + dt_phase), f2_.data());
-    for (Eigen::Index r = 0; r < D; ++r) detail::rk4Step(x_[r], v_[r], goal_[r], f0_[r], f1_[r], f2_[r], k_, d_, h);
+    detail::rk4Steps(x_pad_.data(), v_pad_.data(), goal_pad_.data(), f0_.data(), f1_.data(), f2_.data(), k_, d_,
+                     h, padded);
     f0_.swap(f2_);
     cached_f0_time_ = t_phase_ + dt_phase;
   } else {
-    for (Eigen::Index r = 0; r < D; ++r) detail::semiImplicitEulerStep(x_[r], v_[r], goal_[r], f0_[r], k_, d_, h);
+    detail::semiImplicitEulerSteps(x_pad_.data(), v_pad_.data(), goal_pad_.data(), f0_.data(), k_, d_, h, padded);
   }
   t_phase_ += dt_phase;
   t_ += dt_s;
   const double inv_tau_e = slowed ? inv_tau_ / tau_factor : inv_tau_;
-  for (Eigen::Index r = 0; r < D; ++r) xd_[r] = v_[r] * inv_tau_e;
+  for (Eigen::Index r = 0; r < D; ++r) {
+    x_[r] = x_pad_[static_cast<std::size_t>(r)];
+    xd_[r] = v_pad_[static_cast<std::size_t>(r)] * inv_tau_e;
+  }
 }
 
 namespace {

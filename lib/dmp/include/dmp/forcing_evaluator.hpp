@@ -29,7 +29,7 @@ class ForcingEvaluator {
   int dimension() const { return dimension_; }
 
  private:
-  void evaluate(const double* s, double* const* out, int phases);
+  void evaluateInCell(int cell, const double* s, double* const* out, int phases);
 
   BasisEvaluator basis_;              // cells and their windows
   std::vector<double> centers_, widths_;  // the basis, padded at the end

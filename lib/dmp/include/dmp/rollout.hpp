@@ -69,8 +69,10 @@ class Rollout {
 
   Eigen::MatrixXd M_;
   ForcingEvaluator forcing_;  // holds M W
-  Eigen::VectorXd start_, goal_, x_, v_, xd_;
-  Eigen::VectorXd f0_, f1_, f2_;  // scratch, sized once
+  Eigen::VectorXd start_, goal_, x_, xd_;
+  // The integrator's state and inputs, padded to whole SIMD registers (zeros beyond D), sized once:
+  // position, velocity (normalized time), goal, forcing at the start, middle and end of a step.
+  std::vector<double> x_pad_, v_pad_, goal_pad_, f0_, f1_, f2_;
   double cached_f0_time_ = -1;
   double alpha_ = 4, k_ = 0, d_ = 0, tau_ = 1, max_dt_ = 0;
   double phase_rate_per_s_ = 4, inv_tau_ = 1;  // alpha / tau, 1 / tau
