@@ -6,6 +6,7 @@ include(Catch)
 add_library(skill_catch_main STATIC catch_main.cpp)
 target_link_libraries(skill_catch_main PUBLIC Catch2::Catch2)
 target_compile_options(skill_catch_main PRIVATE -O0)
+skill_set_warnings(skill_catch_main)
 
 # What every test translation unit is compiled with (also the PCH owner below, whose flags must match).
 function(skill_test_compile_settings target)

@@ -16,7 +16,23 @@ namespace {
 namespace fs = std::filesystem;
 using common::Json;
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+// A gnuplot single-quoted string: inside one, a quote is written twice.
+std::string gnuplotString(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+std::string quoted(const fs::path& p) { return gnuplotString(p.string()); }
+
+// A POSIX shell single-quoted word: a quote ends it, is escaped, and a new one starts.
+std::string shellQuoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Plain text everywhere: group names such as bls_rr must not turn into subscripts.
+constexpr const char* kTerminal = "set terminal pngcairo noenhanced";
 
 void writeText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -40,7 +56,7 @@ std::vector<std::vector<tasks::peg_ring::RunLog>> readGroups(const fs::path& dir
 
 std::string learningCurve(const fs::path& plots, const Json& summary) {
   std::ostringstream plot;
-  plot << "set terminal pngcairo size 900,560 font ',10'\nset output " << quoted(plots / "learning_curve.png") << "\n"
+  plot << kTerminal << " size 900,560 font ',10'\nset output " << quoted(plots / "learning_curve.png") << "\n"
        << "set title 'Attempts to a successful insertion (mean, 95% CI across seeds)'\n"
        << "set xlabel 'insertions so far'\nset ylabel 'attempts'\nset key top right\nset grid\nset yrange [0:*]\n"
        << "set style fill transparent solid 0.2 noborder\nplot ";
@@ -60,7 +76,7 @@ std::string learningCurve(const fs::path& plots, const Json& summary) {
     writeText(file, data.str());
     const std::string name = groups[g].at("name").get<std::string>();
     plot << quoted(file) << " using 1:3:4 with filledcurves lc " << g + 1 << " notitle, " << quoted(file)
-         << " using 1:2 with lines lw 2 lc " << g + 1 << " title '" << name << "', ";
+         << " using 1:2 with lines lw 2 lc " << g + 1 << " title " << gnuplotString(name) << ", ";
   }
   std::ostringstream paper;
   for (std::size_t i = 0; i < tasks::peg_ring::kPaperCheckpoints.size(); ++i)
@@ -90,7 +106,7 @@ std::string initialOffsets(const fs::path& plots, const std::vector<std::vector<
   writeText(plots / "starts.dat", starts.str());
   writeText(plots / "probes.dat", probes.str());
   std::ostringstream plot;
-  plot << "set terminal pngcairo size 640,640 font ',10'\nset output " << quoted(plots / "initial_offsets.png") << "\n"
+  plot << kTerminal << " size 640,640 font ',10'\nset output " << quoted(plots / "initial_offsets.png") << "\n"
        << "set title 'Initial insertion points (red) and calibration probes (blue), relative to the true centre'\n"
        << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset size ratio -1\nset grid\nset xrange [-6:6]\nset yrange [-6:6]\n"
        << circle(1e-3) << "plot " << quoted(plots / "starts.dat") << " using 1:2 with points pt 7 ps 0.5 lc rgb 'red' title 'start points', "
@@ -114,7 +130,7 @@ std::string attemptPaths(const fs::path& plots, const std::vector<std::vector<ta
     }
   writeText(plots / "paths.dat", data.str());
   std::ostringstream plot;
-  plot << "set terminal pngcairo size 640,640 font ',10'\nset output " << quoted(plots / "attempt_paths.png") << "\n"
+  plot << kTerminal << " size 640,640 font ',10'\nset output " << quoted(plots / "attempt_paths.png") << "\n"
        << "set title 'Attempt paths of successful trials, relative to the true centre (green: clearance)'\n"
        << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset size ratio -1\nset grid\nset xrange [-6:6]\nset yrange [-6:6]\n"
        << circle(1e-3);
@@ -136,7 +152,7 @@ std::vector<std::string> plotResultDir(const std::string& dir) {
   const auto groups = readGroups(dir, summary);
   const std::string script = learningCurve(plots, summary) + initialOffsets(plots, groups) + attemptPaths(plots, groups);
   writeText(plots / "plots.gp", script);
-  const std::string cmd = "gnuplot " + quoted(plots / "plots.gp") + " 2>&1";
+  const std::string cmd = "gnuplot " + shellQuoted((plots / "plots.gp").string()) + " 2>&1";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + (plots / "plots.gp").string());
   return {(plots / "learning_curve.png").string(), (plots / "initial_offsets.png").string(),
           (plots / "attempt_paths.png").string()};

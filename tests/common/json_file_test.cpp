@@ -122,3 +122,14 @@ TEST_CASE("atomic writes replace the whole file and leave no temporary behind") 
   CHECK(entries == 1);
   CHECK_THROWS(common::writeFileAtomic(dir.file("no/such/dir/out.json"), "x"));
 }
+
+TEST_CASE("paths inside a file resolve against that file's folder, absolute paths stay") {
+  CHECK(common::resolveRelativeTo("experiments/peg_ring.json", "../worlds/peg_ring.json") == "worlds/peg_ring.json");
+  CHECK(common::resolveRelativeTo("experiments/peg_ring.json", "skills/./insert.json") ==
+        "experiments/skills/insert.json");
+  CHECK(common::resolveRelativeTo("/data/run/exp.json", "tree.xml") == "/data/run/tree.xml");
+  CHECK(common::resolveRelativeTo("experiments/peg_ring.json", "/abs/world.json") == "/abs/world.json");
+  CHECK(common::resolveRelativeTo("experiments/peg_ring.json", "/abs/x/../world.json") == "/abs/world.json");
+  // A file in the current directory: its siblings are plain relative paths.
+  CHECK(common::resolveRelativeTo("exp.json", "world.json") == "world.json");
+}

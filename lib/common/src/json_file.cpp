@@ -56,6 +56,13 @@ const char* jsonTypeName(const Json& value) {
   }
 }
 
+std::string resolveRelativeTo(const std::string& base_file, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
 std::string readTextFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -8,19 +8,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string resolve(const std::string& base_file, const std::string& relative) {
-  const fs::path p(relative);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
 bool isWorldAssignment(const std::string& assignment) { return assignment.rfind("world.", 0) == 0; }
 
 void loadWorld(ExperimentSource& source) {
   const auto it = source.experiment.find("world");
   if (it == source.experiment.end() || !it->is_string())
     throw common::InputError({source.path, 0, 0, "world"}, "missing string: the world file's path");
-  source.world_path = resolve(source.path, it->get<std::string>());
+  source.world_path = common::resolveRelativeTo(source.path, it->get<std::string>());
   source.world = common::readJsonFile(source.world_path);
 }
 
@@ -216,12 +210,12 @@ ExperimentSpec parseExperimentSpec(const ExperimentSource& source) {
   s.task = r.oneOf("task", {"peg_ring"});
   r.string("world");  // resolved by loadExperimentSource
   s.world_path = source.world_path;
-  s.tree_path = resolve(source.path, r.string("tree"));
+  s.tree_path = common::resolveRelativeTo(source.path, r.string("tree"));
   if (!fs::is_regular_file(s.tree_path)) throw r.error("tree", "file not found: " + s.tree_path);
   {
     const auto skills = r.object("skills");
     for (const char* role : {"transfer", "descend", "retract"}) {
-      const std::string p = resolve(source.path, skills.string(role));
+      const std::string p = common::resolveRelativeTo(source.path, skills.string(role));
       if (!fs::is_regular_file(p)) throw skills.error(role, "file not found: " + p);
       s.skill_paths[role] = p;
     }

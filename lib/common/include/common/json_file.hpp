@@ -24,6 +24,10 @@ Json parseJsonText(const std::string& text, const std::string& source);
 /// Reads a whole text file. Throws InputError if it is missing, a directory, or contains NUL bytes.
 std::string readTextFile(const std::string& path);
 
+/// A path written inside the file `base_file` ("../worlds/peg_ring.json"), as a path from the current
+/// directory: relative paths are taken relative to base_file's folder; absolute ones stay. Normalized.
+std::string resolveRelativeTo(const std::string& base_file, const std::string& path);
+
 /// A checked view of one JSON object. Every getter records the key as known; finish() rejects the
 /// keys that no getter asked for, so a typo in a file is an error rather than a silently ignored key.
 /// The viewed JSON must outlive the reader.

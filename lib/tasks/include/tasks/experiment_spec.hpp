@@ -136,7 +136,7 @@ struct ExperimentSpec {
   std::vector<DisturbanceSpec> disturbances;
   std::string disturbance_profile = "nominal";
   TableSpec table;
-  std::vector<SweepAxis> sweep;
+  std::vector<SweepAxis> sweep;  ///< sorted by key (common::Json keeps keys sorted; see expandSweep)
   common::Json experiment_document;  ///< after overrides: the config echo of summary.json
   common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
 
@@ -160,7 +160,9 @@ struct SweepPoint {
   std::vector<std::string> assignments;  ///< as --set strings
 };
 
-/// The product of the sweep's axes in file order (the last axis varies fastest); one empty point without sweep.
+/// The product of spec.sweep's axes in their order in the vector (the last axis varies fastest); one empty
+/// point without sweep. The batch planner (harness/src/batch/run_plan.cpp) first arranges the axes in the
+/// order the experiment file writes them, which common::Json does not keep.
 std::vector<SweepPoint> expandSweep(const ExperimentSpec& spec);
 
 /// `source` with the point's assignments applied, validated. Errors name the sweep key.

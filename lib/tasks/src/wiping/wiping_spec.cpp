@@ -9,14 +9,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string resolve(const std::string& base_file, const std::string& relative) {
-  const fs::path p(relative);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
 std::string existingFile(const common::JsonReader& r, const std::string& base, const std::string& key) {
-  const std::string p = resolve(base, r.string(key));
+  const std::string p = common::resolveRelativeTo(base, r.string(key));
   if (!fs::is_regular_file(p)) throw r.error(key, "file not found: " + p);
   return p;
 }
