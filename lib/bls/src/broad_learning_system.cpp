@@ -161,7 +161,7 @@ FitSummary BroadLearningSystem::fit(const Eigen::MatrixXd& X, const Eigen::Matri
   if (Y.rows() != X.rows()) throw std::invalid_argument("BroadLearningSystem::fit: X and Y row counts differ");
   if (!allFinite(X) || !allFinite(Y)) throw std::invalid_argument("BroadLearningSystem::fit: X or Y is not finite");
   const Eigen::Index N = X.rows(), d = X.cols();
-  normalizer_ = ZScore::fit(X);
+  normalizer_ = config_.standardize_inputs ? ZScore::fit(X) : ZScore::identity(d);
   windows_.clear();
   groups_.clear();
   Eigen::MatrixXd H1(N, d + 1);  // [x~, 0.1] per sample

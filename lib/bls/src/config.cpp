@@ -47,6 +47,7 @@ Config configFromJson(const common::JsonReader& reader) {
       throw reader.error("seed", "expected a non-negative integer");
     c.seed = seed.get<std::uint64_t>();
   }
+  c.standardize_inputs = reader.boolean("standardize_inputs", c.standardize_inputs);
   c.update = updateMethodFromString(
       reader.oneOf("update", {"greville", "recursive_ridge"}, toString(c.update)));
   c.sparse_autoencoder = reader.boolean("sparse_autoencoder", c.sparse_autoencoder);
@@ -69,6 +70,7 @@ common::Json configToJson(const Config& c) {
                       {"shrink", c.shrink},
                       {"ridge", c.ridge},
                       {"seed", c.seed},
+                      {"standardize_inputs", c.standardize_inputs},
                       {"update", toString(c.update)},
                       {"sparse_autoencoder", c.sparse_autoencoder},
                       {"lasso_weight", c.lasso_weight},

@@ -16,6 +16,10 @@ ZScore ZScore::fit(const Eigen::MatrixXd& X) {
   return z;
 }
 
+ZScore ZScore::identity(Eigen::Index inputs) {
+  return ZScore{Eigen::RowVectorXd::Zero(inputs), Eigen::RowVectorXd::Ones(inputs)};
+}
+
 void ZScore::apply(const Eigen::Ref<const Eigen::RowVectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {
   out = ((x - mean).array() / scale.array()).transpose();
 }

@@ -31,6 +31,9 @@ struct Config {
   double shrink = 0.8;         ///< s: enhancement inputs are scaled so that max |ZW_e + b_e| = s on the training data
   double ridge = 1e-2;         ///< lambda in W = (A^T A + lambda I)^-1 A^T Y; >= 0 (0 = minimum-norm least squares)
   std::uint64_t seed = 1;      ///< seeds the std::mt19937_64 that draws every random weight
+  /// z-score each input on the fit() data (mean 0, standard deviation 1) before the feature mapping, so
+  /// inputs of different units weigh alike; false feeds them as given (for inputs already scaled).
+  bool standardize_inputs = true;
   UpdateMethod update = UpdateMethod::recursive_ridge;
   /// Fine-tune each feature window by the original BLS's sparse autoencoder (lasso solved by ADMM).
   bool sparse_autoencoder = true;
