@@ -1,42 +1,9 @@
-// tickOnce must not allocate once the tree is built. This file replaces the global operator new with a
-// counting one for the whole test_bt binary: it only counts (then calls malloc), so other tests are
-// unaffected; the count is read only here.
+// tickOnce must not allocate once the tree is built (tests/support/counting_new.hpp counts every
+// allocation of the test_bt binary; it only counts, so other tests are unaffected).
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "scripted_nodes.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-
-void* countedAlloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return countedAlloc(size); }
-void* operator new[](std::size_t size) { return countedAlloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"  // the one file of test_bt that includes it
 
 namespace {
 
@@ -87,13 +54,13 @@ TEST_CASE("tickOnce does not allocate after the tree is created") {
   tree.setClock([&t] { return t; });
   bt::TickTrace trace(tree, 100000);  // reserved: recording stays allocation-free
   tree.tickOnce();
-  const std::size_t before = g_allocations.load();
+  const long before = test_support::allocationCount();
   for (int k = 0; k < 2000; ++k, t += 0.01) tree.tickOnce();
   tree.haltTree();
-  const std::size_t after = g_allocations.load();
+  const long after = test_support::allocationCount();
   CHECK(after - before == 0);
   CHECK(trace.transitions().size() > 1000);  // the loop did exercise the tree
   // The counter itself works (so the check above could fail).
   auto probe = std::make_unique<int>(3);
-  CHECK(g_allocations.load() > after);
+  CHECK(test_support::allocationCount() > after);
 }

@@ -1,26 +1,11 @@
 // Integration of the transformation system: stability limit, order of accuracy, temporal scaling,
 // run-on, phase stopping, no allocation per step, and the rollout's input errors.
 #include <catch2/catch.hpp>
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "common/input_error.hpp"
 #include "demo_factory.hpp"
 #include "dmp/rollout.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts every allocation of this test binary (for the no-allocation-per-step property).
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"  // the one file of test_dmp that includes it
 
 using dmp::Integrator;
 using dmp::Variant;
@@ -129,9 +114,9 @@ TEST_CASE("rollout step allocates nothing") {
     options.phase_stop_gain_per_m2 = 10;
     dmp::Rollout rollout(skill, options);
     const Eigen::VectorXd measured = skill.demo_start;
-    const long before = g_allocations.load();
+    const long before = test_support::allocationCount();
     for (int i = 0; i < 1500; ++i) rollout.step(1e-3, measured);
-    CHECK(g_allocations.load() == before);
+    CHECK(test_support::allocationCount() == before);
   }
 }
 
