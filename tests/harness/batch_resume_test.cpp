@@ -178,7 +178,12 @@ TEST_CASE("a run that crashes fails alone and the batch goes on") {
   CHECK(report.runs_failed == 3);
   const auto& s = report.summary;
   REQUIRE(s.at("failed_runs").size() == 3);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer catches the child's SIGSEGV, reports it and exits with status 1 instead.
+  CHECK_THAT(s.at("failed_runs")[0].at("error").get<std::string>(), Catch::Matchers::Contains("exited with status"));
+#else
   CHECK_THAT(s.at("failed_runs")[0].at("error").get<std::string>(), Catch::Matchers::Contains("signal 11"));
+#endif
   CHECK(s.at("groups")[0].at("trials") == 3);   // the crashing runs keep their first trial
   CHECK(s.at("groups")[1].at("trials") == 3 * tasks::loadExperimentSpec(exp).totalInsertions());  // whole
 }

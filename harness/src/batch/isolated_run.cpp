@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,28 @@
 
 namespace harness::batch {
 namespace {
+
+std::shared_mutex& forkGate() {
+  static std::shared_mutex gate;
+  return gate;
+}
+thread_local bool t_holds_activity = false;
+
+// This thread's shared hold on the gate, let go of for the scope (none to let go of: nothing happens).
+class ActivityReleased {
+ public:
+  ActivityReleased() : held_(t_holds_activity) {
+    if (held_) forkGate().unlock_shared();
+  }
+  ~ActivityReleased() {
+    if (held_) forkGate().lock_shared();
+  }
+  ActivityReleased(const ActivityReleased&) = delete;
+  ActivityReleased& operator=(const ActivityReleased&) = delete;
+
+ private:
+  bool held_;
+};
 
 void writeAll(int fd, const std::string& bytes) {
   std::size_t done = 0;
@@ -51,16 +74,27 @@ void writeAll(int fd, const std::string& bytes) {
 
 }  // namespace
 
+ParentActivity::ParentActivity() {
+  if (t_holds_activity) throw std::logic_error("ParentActivity: already held by this thread");
+  forkGate().lock_shared();
+  t_holds_activity = true;
+}
+
+ParentActivity::~ParentActivity() {
+  t_holds_activity = false;
+  forkGate().unlock_shared();
+}
+
 void runIsolated(const RunFunction& run_one, const RunContext& ctx) {
   int fds[2];
   const pid_t parent = ::getpid();
   pid_t pid = -1;
   {
-    // The parent's write end must be closed before another worker forks, or that worker's child would
-    // inherit it and hold this pipe open (no EOF here until that other run ends). Hence one lock, shared
-    // by all workers, around pipe + fork + close.
-    static std::mutex fork_mutex;
-    const std::lock_guard<std::mutex> lock(fork_mutex);
+    // Exclusive: no other worker runs parent code (see ParentActivity). It also closes the parent's
+    // write end before another worker forks, whose child would otherwise inherit it and hold this pipe
+    // open (no EOF here until that other run ends).
+    const ActivityReleased released;
+    const std::unique_lock<std::shared_mutex> exclusive(forkGate());
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     pid = ::fork();
     if (pid < 0) {
@@ -78,7 +112,11 @@ void runIsolated(const RunFunction& run_one, const RunContext& ctx) {
   char buf[4096];
   bool in_outcome = false;
   for (;;) {
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    ssize_t n = 0;
+    {
+      const ActivityReleased released;  // blocked on the child: another worker may fork meanwhile
+      n = ::read(fds[0], buf, sizeof buf);
+    }
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     for (ssize_t i = 0; i < n; ++i) {
@@ -95,7 +133,10 @@ void runIsolated(const RunFunction& run_one, const RunContext& ctx) {
   }
   ::close(fds[0]);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  {
+    const ActivityReleased released;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
   }
   if (!outcome.empty() && outcome[0] == 'I') throw common::InputError({}, outcome.substr(1));
   if (!outcome.empty()) throw std::runtime_error(outcome.substr(1));

@@ -10,6 +10,19 @@
 
 namespace harness::batch {
 
+/// Held (shared) by each worker thread of a multi-threaded batch for as long as it runs parent-side code.
+/// runIsolated lets go of it only while it blocks on its child (read, waitpid), and forks while holding
+/// it exclusively. So at a fork every other worker is parked in a system call, holding no lock that the
+/// child could inherit locked: malloc's, stdio's, or a sanitizer's allocator (GCC 12's AddressSanitizer
+/// deadlocked children forked while another worker allocated). One per thread, not nested.
+class ParentActivity {
+ public:
+  ParentActivity();
+  ~ParentActivity();
+  ParentActivity(const ParentActivity&) = delete;
+  ParentActivity& operator=(const ParentActivity&) = delete;
+};
+
 /// Runs `run_one(ctx)` in a child process and waits. Forwards trial reports to ctx.trial_done. Throws
 /// std::runtime_error with the child's exception message, or "run crashed: signal N (name)", and
 /// common::InputError for the child's bad-input error.
