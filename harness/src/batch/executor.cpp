@@ -38,33 +38,30 @@ ExecutorReport runTasks(std::size_t n, const ExecutorOptions& options, const std
   }
   // Tasks may fork (runIsolated), and a fork must not copy a lock some other thread holds at that
   // instant. So each worker holds the fork gate (ParentActivity, harness/batch/isolated_run.hpp) while
-  // it works, and the workers start together and end together: creating or ending a thread takes
-  // allocator locks too (its stack, its caches), so that happens only while no task can be forking.
+  // it works, and the workers start together and end together: a thread's start-up and its exit take
+  // allocator locks too (its stack, its caches), so they happen only while no task can be forking:
+  // the first task starts when every worker, and the creating thread, have arrived; no worker exits
+  // before all are done.
   std::mutex phase_mutex;
   std::condition_variable phase_changed;
-  bool all_started = false;
-  std::size_t finished = 0;
+  std::size_t arrived = 0, finished = 0;
+  const auto meet = [&](std::size_t& count, std::size_t all) {
+    std::unique_lock<std::mutex> lock(phase_mutex);
+    if (++count == all) phase_changed.notify_all();
+    phase_changed.wait(lock, [&] { return count == all; });
+  };
   const auto worker = [&] {
-    {
-      std::unique_lock<std::mutex> lock(phase_mutex);
-      phase_changed.wait(lock, [&] { return all_started; });
-    }
+    meet(arrived, workers + 1);
     {
       const ParentActivity activity;
       runTasksInTurn();
     }
-    std::unique_lock<std::mutex> lock(phase_mutex);
-    if (++finished == workers) phase_changed.notify_all();
-    phase_changed.wait(lock, [&] { return finished == workers; });
+    meet(finished, workers);
   };
   std::vector<std::thread> pool;
   pool.reserve(workers);
   for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(worker);
-  {
-    const std::lock_guard<std::mutex> lock(phase_mutex);
-    all_started = true;
-  }
-  phase_changed.notify_all();
+  meet(arrived, workers + 1);
   for (auto& t : pool) t.join();
   return report;
 }
