@@ -1,7 +1,6 @@
 #include "dmp/forcing_evaluator.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 
 #include "fast_exp.hpp"
@@ -26,10 +25,10 @@ constexpr double kMaxLead = 600.0;
 // core overlap best this way (feeding each block's exps straight into its sums measured 25 % slower).
 // (__restrict: no two arrays overlap, which spares the vectorizer its run-time overlap checks.)
 template <int P>
-inline __attribute__((always_inline)) void windowForcing(const double* __restrict c, const double* __restrict h,
-                                                         const double* __restrict m, int rows, const double* s,
-                                                         const double* own, int count, double* __restrict psi,
-                                                         double* __restrict acc, double* const* out) {
+inline __attribute__((always_inline)) void forcingInWindow(const double* __restrict c, const double* __restrict h,
+                                                           const double* __restrict m, int rows, const double* s,
+                                                           const double* own, int count, double* __restrict psi,
+                                                           double* __restrict acc, double* const* out) {
   double* psi1 = psi + count;
   for (int j = 0; j < count; ++j) {
     const double delta0 = s[0] - c[j];
@@ -51,7 +50,7 @@ inline __attribute__((always_inline)) void windowForcing(const double* __restric
       }
       const Lanes sum = even + odd;
       const double scale = s[p] / sum[D];
-      for (int r = 0; r < 3; ++r) out[p][r] = scale * sum[r];
+      for (int r = 0; r < kLanes - 1; ++r) out[p][r] = scale * sum[r];
     } else {
       std::fill(acc, acc + rows, 0.0);
       for (int j = 0; j < count; ++j)
@@ -67,8 +66,8 @@ inline __attribute__((always_inline)) void windowForcing(const double* __restric
 DMP_SIMD_CLONES void windowForcing(const double* c, const double* h, const double* m, int rows, const double* s,
                                    const double* own, int phases, int count, double* psi, double* acc,
                                    double* const* out) {
-  if (phases == 2) windowForcing<2>(c, h, m, rows, s, own, count, psi, acc, out);
-  else windowForcing<1>(c, h, m, rows, s, own, count, psi, acc, out);
+  if (phases == 2) forcingInWindow<2>(c, h, m, rows, s, own, count, psi, acc, out);
+  else forcingInWindow<1>(c, h, m, rows, s, own, count, psi, acc, out);
 }
 
 }  // namespace
