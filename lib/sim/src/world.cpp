@@ -185,6 +185,7 @@ void World::step() {
   s.checkHealth();
   s.true_wrench = s.trueSensorWrench();
   s.sensor.offer(s.time_s, s.true_wrench);
+  if (s.camera) s.camera->offer(*s.world, s.time_s);
 }
 
 double World::time_s() const { return impl_->time_s; }
@@ -206,6 +207,9 @@ Eigen::Matrix<double, 6, 1> World::flangeTwist() const {
   twist << impl_->flangeOriginVelocity(), toEigen(impl_->flange->getAngularVelocity());
   return twist;
 }
+
+const DepthImage* World::depthImage() const { return impl_->camera ? &impl_->camera->image() : nullptr; }
+double World::cameraWall_s() const { return impl_->camera ? impl_->camera->renderWall_s() : 0.0; }
 
 Wrench World::sensorWrench() const { return impl_->sensor.reading(); }
 Wrench World::trueSensorWrench() const { return impl_->true_wrench; }
@@ -247,9 +251,21 @@ void World::Impl::placeTool(const Eigen::Isometry3d& flange_pose) {
     body->setInterpolationAngularVelocity(btVector3(0, 0, 0));
     body->clearForces();
   }
+  if (camera) {  // its latest frame shows the flange where it is now
+    world->updateAabbs();  // the teleported bodies' boxes, which the ray casts use
+    camera->retake(*world, time_s);
+  }
 }
 
 GroundTruth World::groundTruth() const {
+  GroundTruth truth = evaluationTruth();
+  if (impl_->truth_tamper) impl_->truth_tamper(truth);
+  return truth;
+}
+
+void World::tamperGroundTruth(std::function<void(GroundTruth&)> tamper) { impl_->truth_tamper = std::move(tamper); }
+
+GroundTruth World::evaluationTruth() const {
   const Impl& s = *impl_;
   GroundTruth truth;
   truth.tool_in_contact = s.tool_in_contact;

@@ -31,6 +31,10 @@ std::vector<MaterialSpec> materialTable(const WorldSpec& spec, std::vector<std::
 World::Impl::Impl(const WorldSpec& spec_in, std::uint64_t seed_in)
     : spec(spec_in), seed(seed_in), sensor(spec_in.sensor, streamSeed(seed_in, 1)) {
   build();
+  if (spec.camera) {
+    camera.emplace(*spec.camera, streamSeed(seed_in, 2));
+    camera->offer(*world, 0.0);  // frame 0 shows the scene as built
+  }
 }
 
 World::Impl::~Impl() {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact_law.hpp"
+#include "depth_camera.hpp"
 #include "face_on_box_collision.hpp"
 #include "ft_sensor_model.hpp"
 #include "ring_collision.hpp"
@@ -86,6 +87,8 @@ struct World::Impl {
   };
   std::vector<ActiveDisturbance> disturbances;
   detail::FtSensorModel sensor;
+  std::optional<detail::DepthCamera> camera;
+  std::function<void(GroundTruth&)> truth_tamper;
   Wrench true_wrench = Wrench::Zero();
   double max_penetration_m = 0;
   bool tool_in_contact = false;

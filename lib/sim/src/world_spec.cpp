@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "camera_parse.hpp"
 #include "robot/robot_spec.hpp"
 
 namespace sim {
@@ -208,6 +209,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
     w.parts = parseParts(root.object("parts"));
     checkMaterial(root, w, "parts", w.parts->material);
   }
+  if (root.has("camera")) w.camera = detail::parseCameraSpec(root.object("camera"));
   w.tool = parseTool(root.object("tool"));
   checkMaterial(root, w, "tool", w.tool.material);
   if (w.ring && w.tool.type == ToolType::peg && w.tool.diameter_m >= w.ring->inner_diameter_m)

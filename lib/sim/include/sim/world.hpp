@@ -4,10 +4,12 @@
 // updating lib/tasks in the same commit. No Bullet type may appear in this header.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/depth_image.hpp"
 #include "sim/physics_error.hpp"
 #include "sim/world_spec.hpp"
 
@@ -61,7 +63,8 @@ class World {
   void commandFlangePose(const Eigen::Isometry3d& target);
   void commandFeedforward(const Wrench& wrench_world);
   /// Moves flange and tool rigidly to `flange_pose` at rest and sets it as the set point (a reset between
-  /// attempts; the rest of the scene is untouched). Clears the feed-forward wrench.
+  /// attempts; the rest of the scene is untouched). Clears the feed-forward wrench. A camera takes its
+  /// frame again (the next frame number, same time), so its latest image shows the flange where it is now.
   void resetFlange(const Eigen::Isometry3d& flange_pose);
   /// Fixed transform from the flange frame to the tool tip (peg tip or wiper-pad bottom centre).
   Eigen::Isometry3d flangeToToolTip() const;
@@ -73,12 +76,23 @@ class World {
   /// The F/T sensor's latest sample: sensor frame, tared, with the configured noise/bias/filter.
   Wrench sensorWrench() const;
 
+  /// The depth camera's latest frame (world key `camera`, taken at its rate during step(); frame 0 when
+  /// the world is built); nullptr if the world has no camera.
+  const DepthImage* depthImage() const;
+  /// Wall-clock seconds spent taking camera frames so far (the camera's share of a run's time).
+  double cameraWall_s() const;
+
   void addDisturbance(const Disturbance& d);
   /// The true (noise-free, unfiltered, tared) wrench at the sensor, sensor frame: for tests and logs.
   Wrench trueSensorWrench() const;
   long long stepCount() const;
 
   GroundTruth groundTruth() const;
+  /// For tests that prove a policy never reads the truth: from now on groundTruth() returns what `tamper`
+  /// makes of the truth (garbage, say); evaluationTruth() keeps returning the real one.
+  void tamperGroundTruth(std::function<void(GroundTruth&)> tamper);
+  /// The real truth whatever tamperGroundTruth() installed: for scoring a run, never for deciding.
+  GroundTruth evaluationTruth() const;
 
   /// Robot worlds (spec().robot): the arm's joint positions (rad or m, URDF chain order); empty for
   /// the free flange.

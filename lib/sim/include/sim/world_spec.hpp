@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/json_file.hpp"
+#include "sim/camera_spec.hpp"
 
 namespace sim {
 
@@ -163,6 +164,7 @@ struct WorldSpec {
   TableSpec table;
   std::optional<RingSpec> ring;
   std::optional<PartsSpec> parts;
+  std::optional<CameraSpec> camera;  ///< an overhead depth camera (absent: none)
   ToolSpec tool;
   FlangeSpec flange;
   SensorSpec sensor;

@@ -1,5 +1,6 @@
 #include "tasks/wiping/task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include "dmp/skill_file.hpp"
 #include "tasks/wiping/wiping_nodes.hpp"
 #include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/wiping_table.hpp"
 
 namespace tasks::wiping {
 namespace {
@@ -52,6 +54,32 @@ std::string fmt(double v, int precision) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(precision) << v;
   return s.str();
+}
+
+// Detection counts summed over the runs (`key`: every frame, or the initial layout); the median error is the
+// median of the runs' medians.
+Json pooledDetection(const Json& runs, const char* key) {
+  long long frames = 0, visible = 0, matched = 0, missed = 0, false_blobs = 0;
+  std::vector<double> medians;
+  for (const auto& r : runs) {
+    if (!r.contains(key) || r.at(key).at("frames").get<long long>() == 0) continue;
+    const Json& d = r.at(key);
+    frames += d.at("frames").get<long long>();
+    visible += d.at("visible").get<long long>();
+    matched += d.at("matched").get<long long>();
+    missed += d.at("missed").get<long long>();
+    false_blobs += d.at("false_blobs").get<long long>();
+    medians.push_back(d.at("median_error_m").get<double>());
+  }
+  std::sort(medians.begin(), medians.end());
+  return {{"frames", frames},
+          {"visible", visible},
+          {"matched", matched},
+          {"missed", missed},
+          {"false_blobs", false_blobs},
+          {"recall", visible > 0 ? static_cast<double>(matched) / static_cast<double>(visible) : 1.0},
+          {"false_blobs_per_frame", frames > 0 ? static_cast<double>(false_blobs) / static_cast<double>(frames) : 0.0},
+          {"median_error_m", medians.empty() ? 0.0 : medians[medians.size() / 2]}};
 }
 
 Json groupSummary(const GroupLogs& g) {
@@ -98,6 +126,9 @@ Json groupSummary(const GroupLogs& g) {
           {"max_deviation_m", dmax},
           {"recoveries", recoveries},
           {"recovery_times_s", times},
+          {"detection", pooledDetection(runs, "detection")},
+          {"layout_detection", pooledDetection(runs, "layout_detection")},
+          {"intervals", seedIntervalsJson(std::vector<Json>(runs.begin(), runs.end()))},
           {"runs", runs}};
 }
 
@@ -140,6 +171,38 @@ std::string columnsTable(const std::vector<std::pair<std::string, const Json*>>&
     }
     return times.empty() ? s : s + ": " + times;
   });
+  const auto interval = [](const char* key, double scale, int precision) {
+    return [key, scale, precision](const Json& g) {
+      const Json& i = g.at("intervals").at(key);
+      if (i.at("mean").is_null()) return std::string("–");
+      std::string s = fmt(scale * i.at("mean").get<double>(), precision);
+      if (!i.at("lo").is_null())
+        s += " ± " + fmt(0.5 * scale * (i.at("hi").get<double>() - i.at("lo").get<double>()), precision);
+      return s;
+    };
+  };
+  row("strokes (mean ± 95 % over seeds)", interval("strokes", 1, 2));
+  row("skill 1 / 2 / 3 executions (± 95 %)", [&](const Json& g) {
+    return interval("skill1_transfer", 1, 1)(g) + " / " + interval("skill2_retreat", 1, 1)(g) + " / " +
+           interval("skill3_stroke", 1, 1)(g);
+  });
+  row("paper's reading: skills 1+2 / skill 3 (strokes)", [&](const Json& g) {
+    return interval("paper_reading_skill12", 1, 1)(g) + " / " + interval("paper_reading_skill3", 1, 1)(g);
+  });
+  row("force RMS error per run (N, ± 95 %)", interval("force_rms_error_n", 1, 3));
+  row("recoveries per run (± 95 %)", interval("recoveries", 1, 2));
+  row("recovery time (s, ± 95 %, per recovery)", interval("recovery_time_s", 1, 2));
+  row("detection recall: initial layout / every frame", [](const Json& g) {
+    if (g.at("detection").at("frames").get<long long>() == 0) return std::string("– (oracle)");
+    return fmt(g.at("layout_detection").at("recall").get<double>(), 4) + " / " +
+           fmt(g.at("detection").at("recall").get<double>(), 4);
+  });
+  row("detection median error (mm): layout / every frame", [](const Json& g) {
+    if (g.at("detection").at("frames").get<long long>() == 0) return std::string("–");
+    return fmt(1e3 * g.at("layout_detection").at("median_error_m").get<double>(), 2) + " / " +
+           fmt(1e3 * g.at("detection").at("median_error_m").get<double>(), 2);
+  });
+  row("false blobs per frame", [](const Json& g) { return fmt(g.at("detection").at("false_blobs_per_frame").get<double>(), 3); });
   return out.str();
 }
 
@@ -202,7 +265,9 @@ class WipingTask final : public Task {
     return {{"kind", "wiping_summary"},
             {"experiment", spec.name},
             {"description", spec.description},
-            {"perception", "part positions read from the simulator's ground truth (no camera model)"},
+            {"perception", spec.perception.source == PerceptionSource::camera
+                               ? "camera: parts detected in the world's depth images; truth only for metrics"
+                               : "oracle: part positions read from the simulator's truth (an upper bound)"},
             {"groups", out},
             {"config", spec.experiment_document}};
   }

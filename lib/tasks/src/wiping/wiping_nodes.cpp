@@ -30,7 +30,7 @@ class TableClean final : public bt::ConditionNode {
   bt::Status tick() override {
     const WipingContext& c = wipingContext(*this);
     const auto& setup = c.controller->setup();
-    const auto parts = c.world->groundTruth().part_positions;
+    const auto& parts = *c.perceived_parts_m;
     return partsInEndZone(setup.frame, setup.scene, parts) == static_cast<int>(parts.size()) ? bt::Status::Success
                                                                                              : bt::Status::Failure;
   }
@@ -48,7 +48,7 @@ class PlanStroke final : public bt::SyncActionNode {
   bt::Status onTick() override {
     const WipingContext& c = wipingContext(*this);
     const auto& setup = c.controller->setup();
-    const StrokePlan plan = planStroke(setup.frame, setup.scene, c.cleaning, c.world->groundTruth().part_positions);
+    const StrokePlan plan = planStroke(setup.frame, setup.scene, c.cleaning, *c.perceived_parts_m);
     if (!plan.valid) return bt::Status::Failure;
     setOutput("start", plan.start_xy_m);
     setOutput("end", plan.end_xy_m);
@@ -84,14 +84,14 @@ class TransferToStroke final : public MoveAction {
   void start(WipingController& controller) override { controller.startTransfer(getInput<Eigen::Vector2d>("goal")); }
 };
 
-/// Perception (ground-truth part positions) picks a landing point on the track free of parts.
+/// Perception picks a landing point on the track free of parts.
 class ReturnToTrack final : public MoveAction {
  public:
   using MoveAction::MoveAction;
 
  private:
   void start(WipingController& controller) override {
-    controller.startReturnToTrack(wipingContext(*this).world->groundTruth().part_positions);
+    controller.startReturnToTrack(*wipingContext(*this).perceived_parts_m);
   }
 };
 

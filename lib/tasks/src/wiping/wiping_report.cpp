@@ -5,6 +5,7 @@
 
 #include "common/atomic_file.hpp"
 #include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/wiping_table.hpp"
 
 namespace tasks::wiping {
 namespace {
@@ -17,6 +18,19 @@ double recoveryTime(const RecoveryRecord& r) { return r.resumed_s >= 0 ? r.resum
 
 common::Json skillCounts(const common::Json& s1, const common::Json& s2, const common::Json& s3) {
   return {{"skill1_transfer", s1}, {"skill2_retreat", s2}, {"skill3_stroke", s3}};
+}
+
+common::Json detectionJson(const DetectionStats& d) {
+  return {{"frames", d.frames},
+          {"visible", d.visible},
+          {"matched", d.matched},
+          {"missed", d.missed},
+          {"false_blobs", d.false_blobs},
+          {"occluded", d.occluded},
+          {"recall", d.recall()},
+          {"false_blobs_per_frame", d.falsePerFrame()},
+          {"median_error_m", d.errorQuantile_m(0.5)},
+          {"p95_error_m", d.errorQuantile_m(0.95)}};
 }
 
 std::string pathCsv(const WipingRunResult& r) {
@@ -61,6 +75,7 @@ std::string runLog(const std::string& run_id, const std::string& group, const Wi
                .dump()
         << '\n';
   for (const auto& line : r.trace_lines) out << line << '\n';
+  for (const auto& line : r.detection_lines) out << line << '\n';
   out << common::Json{{"record", "result"}, {"result", resultToJson(r)}}.dump() << '\n';
   return out.str();
 }
@@ -99,6 +114,8 @@ common::Json resultToJson(const WipingRunResult& r) {
           {"recovery_times_s", times},
           {"recovery_details", recoveries},
           {"disturbances", windows},
+          {"detection", detectionJson(r.detection)},
+          {"layout_detection", detectionJson(r.layout_detection)},
           {"sim_time_s", r.sim_time_s},
           {"steps", r.steps}};
 }

@@ -60,9 +60,23 @@ class DragScheduler {
   std::vector<bool> fired_;
 };
 
+/// One camera frame's detections, compact: [x_mm, y_mm, matched part (−1 false), error_mm] each, to 0.1 mm.
+common::Json detectionRecord(const DetectionFrame& frame, const FrameScore& score) {
+  auto mm = [](double m) { return std::round(m * 1e4) / 10.0; };
+  common::Json parts = common::Json::array();
+  for (std::size_t i = 0; i < frame.parts.size(); ++i) {
+    const auto& p = frame.parts[i].position_m;
+    const auto& m = score.matches[i];
+    parts.push_back({mm(p.x()), mm(p.y()), m.part, m.part >= 0 ? mm(m.error_m) : -1.0});
+  }
+  return {{"record", "detections"}, {"frame", frame.frame}, {"t_s", frame.stamp_s},
+          {"visible", score.visible}, {"matched", score.matched}, {"missed", score.missed},
+          {"false_blobs", score.false_blobs}, {"occluded", score.occluded}, {"detections", parts}};
+}
+
 }  // namespace
 
-WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed) {
+WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed, const WipingTrialOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Skills skills{dmp::readSkillFile(spec.skill1_path), dmp::readSkillFile(spec.skill2_path),
                 dmp::readSkillFile(spec.skill3_path)};
@@ -93,14 +107,21 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   world.resetFlange(start);
 
   WipingController controller(setup, world);
-  WipingContext context{&controller, &world, spec.cleaning};
+  WipingRunResult result;
+  result.seed = seed;
+  result.parts_initial_m = world.evaluationTruth().part_positions;
+  if (options.tamper_truth) world.tamperGroundTruth(options.tamper_truth);
+  PartPerception perception(spec.perception, world_spec, setup.scene);
+  auto perceive = [&] {
+    if (!perception.update(world) || spec.perception.source != PerceptionSource::camera || !spec.log_detections) return;
+    result.detection_lines.push_back(detectionRecord(perception.lastFrame(), perception.lastScore()).dump());
+  };
+  perceive();
+  WipingContext context{&controller, &perception.parts_m(), spec.cleaning};
   tree.blackboard().set<WipingContext*>("wiping_context", &context);
   tree.setClock([&world] { return world.time_s(); });
   bt::TickTrace trace(tree, 1 << 16);
 
-  WipingRunResult result;
-  result.seed = seed;
-  result.parts_initial_m = world.groundTruth().part_positions;
   DragScheduler drags(spec.disturbances);
   const double dt = world_spec.dt_s;
   double next_sample_s = 0;
@@ -116,12 +137,14 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
       controller.setDisturbed(disturbed(world.time_s()));
       controller.step();
       world.step();
+      if (spec.perception.source == PerceptionSource::camera) perceive();
       if (world.time_s() + 1e-12 >= next_sample_s) {
         result.path.push_back({world.time_s(), controller.padPosition_m(), controller.activeSkill(),
                                disturbed(world.time_s()), controller.trueNormalForce_n()});
         next_sample_s += spec.path_sample_period_s;
       }
     }
+    if (spec.perception.source == PerceptionSource::oracle) perceive();
   };
   bt::Status status = bt::Status::Idle;
   try {
@@ -132,7 +155,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
     result.tree_status = "ERROR";
     result.error = e.what();
   }
-  const auto truth = world.groundTruth();
+  const auto truth = world.evaluationTruth();
   result.parts_final_m = truth.part_positions;
   result.parts = static_cast<int>(truth.part_positions.size());
   result.parts_in_zone = partsInEndZone(setup.frame, setup.scene, truth.part_positions);
@@ -140,8 +163,11 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   result.sim_time_s = world.time_s();
   result.steps = world.stepCount();
   result.stats = controller.stats();
+  result.detection = perception.stats();
+  result.layout_detection = perception.layoutStats();
+  result.camera_wall_s = world.cameraWall_s();
   std::ostringstream lines;
-  trace.writeJsonLines(lines);
+  if (spec.log_tick_trace) trace.writeJsonLines(lines);
   std::istringstream in(lines.str());
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) result.trace_lines.push_back(line);

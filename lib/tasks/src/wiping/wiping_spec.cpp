@@ -66,6 +66,23 @@ DragSpec parseDrag(const common::JsonReader& r) {
   return d;
 }
 
+PerceptionSpec parsePerception(const common::JsonReader& r) {
+  PerceptionSpec p;
+  p.source = r.oneOf("source", {"camera", "oracle"}, "camera") == "camera" ? PerceptionSource::camera
+                                                                           : PerceptionSource::oracle;
+  DetectionSpec& d = p.detection;
+  d.plane_inlier_m = r.inRange("plane_inlier_m", 1e-4, 0.1, d.plane_inlier_m);
+  d.plane_iterations = static_cast<int>(r.integerInRange("plane_iterations", 1, 20, d.plane_iterations));
+  d.min_height_m = r.inRange("min_height_m", 1e-4, 0.5, d.min_height_m);
+  d.max_height_m = r.inRange("max_height_m", 1e-4, 1.0, d.max_height_m);
+  if (d.max_height_m <= d.min_height_m) throw r.error("max_height_m", "must exceed min_height_m");
+  d.min_pixels = static_cast<int>(r.integerInRange("min_pixels", 1, 100000, d.min_pixels));
+  d.self_filter_margin_m = r.inRange("self_filter_margin_m", 0.0, 0.2, d.self_filter_margin_m);
+  p.match_gate_m = r.inRange("match_gate_m", 1e-4, 0.5, p.match_gate_m);
+  r.finish();
+  return p;
+}
+
 }  // namespace
 
 WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
@@ -98,6 +115,13 @@ WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
   }
   if (r.has("disturbances"))
     for (const auto& d : r.objects("disturbances")) s.disturbances.push_back(parseDrag(d));
+  if (r.has("perception")) s.perception = parsePerception(r.object("perception"));
+  if (r.has("log")) {
+    const auto log = r.object("log");
+    s.log_tick_trace = log.boolean("tick_trace", s.log_tick_trace);
+    s.log_detections = log.boolean("detections", s.log_detections);
+    log.finish();
+  }
   r.finish();
 
   // The world must be a tabletop with a wiper; lib/sim validates the rest of it.
@@ -105,6 +129,10 @@ WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
   if (world.tool.type != sim::ToolType::wiper)
     throw common::InputError({source.world_path, 0, 0, "tool.type"}, "the wiping task needs \"wiper\"");
   if (!world.parts) throw common::InputError({source.world_path, 0, 0, "parts"}, "the wiping task needs parts");
+  if (s.perception.source == PerceptionSource::camera && !world.camera)
+    throw common::InputError({source.world_path, 0, 0, "camera"},
+                             "perception.source is \"camera\" (the default) but the world has no camera");
+  s.perception.detection.part_size_m = world.parts->size_m.head<2>().maxCoeff();
   s.experiment_document = source.experiment;
   s.world_document = source.world;
   return s;

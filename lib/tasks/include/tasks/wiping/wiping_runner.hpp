@@ -2,15 +2,20 @@
 // One wiping run: a fresh Bullet world from the seed, the tree of the experiment ticked at bt_rate_hz on
 // simulation time, the WipingController stepped at every physics step, the human drags injected when their
 // stroke reaches its progress mark. The batch runner (tasks/wiping/task.hpp) writes its files:
-//   runs/<id>.jsonl     header, disturbances, every BT transition and node count (the tick trace), result
+//   runs/<id>.jsonl     header, disturbances, every BT transition and node count (the tick trace), one
+//                       "detections" record per camera frame (each detection [x_mm, y_mm, matched true part
+//                       or -1, position error_mm]; visible, matched, missed, false, occluded), result
 //   runs/<id>-path.csv  t_s,x,y,z,skill,disturbed,normal_force_n (pad centre, every sample period)
 //   runs/<id>-parts.csv initial and final part positions
 //   plots/path-<id>.png the paper's Fig. 7 (`harness plot`): path coloured by active skill, disturbances red
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "common/json_file.hpp"
+#include "sim/world.hpp"
+#include "tasks/wiping/part_perception.hpp"
 #include "tasks/wiping/wiping_controller.hpp"
 #include "tasks/wiping/wiping_spec.hpp"
 
@@ -42,10 +47,21 @@ struct WipingRunResult {
   std::vector<PathSample> path;
   std::vector<Eigen::Vector3d> parts_initial_m, parts_final_m;
   std::vector<std::string> trace_lines;  ///< the BT tick trace (JSON Lines)
+  std::vector<std::string> detection_lines;  ///< one "detections" record per camera frame (JSON Lines)
+  DetectionStats detection;         ///< over every camera frame of the run
+  DetectionStats layout_detection;  ///< frame 0: the scattered layout
+  double camera_wall_s = 0;  ///< of wall_s: taking the camera's frames (ray casts, noise)
+};
+
+struct WipingTrialOptions {
+  /// Installed with sim::World::tamperGroundTruth once the layout is made (tests: garbage truth must not
+  /// matter to a camera run). Metrics read the real truth.
+  std::function<void(sim::GroundTruth&)> tamper_truth;
 };
 
 /// One run. Throws common::InputError for bad skill or tree files.
-WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed);
+WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed,
+                               const WipingTrialOptions& options = {});
 
 common::Json resultToJson(const WipingRunResult& result);
 /// Writes runs/<run_id>-path.csv, -parts.csv and then (last, atomically) runs/<run_id>.jsonl, whose header

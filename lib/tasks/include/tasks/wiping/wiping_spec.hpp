@@ -14,6 +14,7 @@
 
 #include "common/json_file.hpp"
 #include "tasks/experiment_header.hpp"
+#include "tasks/wiping/part_detection.hpp"
 
 namespace tasks::wiping {
 
@@ -69,6 +70,16 @@ struct DragSpec {
   double stiffness_n_per_m = 20000.0;
 };
 
+/// Where the tree's knowledge of the parts comes from: the world's depth camera through PartDetector, or,
+/// as a labelled upper bound only, the simulator's truth ("oracle").
+enum class PerceptionSource { camera, oracle };
+
+struct PerceptionSpec {
+  PerceptionSource source = PerceptionSource::camera;
+  DetectionSpec detection;      ///< part_size_m comes from the world's parts
+  double match_gate_m = 0.015;  ///< scoring: a detection farther than this from every true part is false
+};
+
 struct WipingExperimentSpec {
   std::string path;
   std::string name;
@@ -86,6 +97,10 @@ struct WipingExperimentSpec {
   ForceSpec force;
   RecoverySpec recovery;
   std::vector<DragSpec> disturbances;
+  PerceptionSpec perception;
+  /// What the run log holds besides the result: sweeps of many runs turn these off to stay small.
+  bool log_tick_trace = true;   ///< every BT transition and node count
+  bool log_detections = true;   ///< one record per camera frame
   common::Json experiment_document;  ///< after overrides (the config echo of summary.json)
   common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
   ExperimentHeader header;           ///< the keys every experiment has (tasks/experiment_header.hpp)
