@@ -15,7 +15,10 @@ const std::vector<std::string> kStrip = {"world.parts.count=4", "world.parts.reg
 WipingRunResult runStrip(const std::string& disturbances) {
   test_support::TempDir dir;
   const auto skills = wiping_test::writeSkills(dir);
-  const auto path = wiping_test::writeExperiment(dir, skills, R"("disturbances": )" + disturbances);
+  // The recovery mechanics with the oracle's part positions: with the camera the strip's pushed parts are
+  // hidden beside the pad (masked with it) and a landing can catch one, a second recovery (results README).
+  const auto path = wiping_test::writeExperiment(
+      dir, skills, R"("perception": {"source": "oracle"}, "disturbances": )" + disturbances);
   return runWipingTrial(loadWipingExperiment(path, kStrip), 1);
 }
 
