@@ -10,7 +10,23 @@ add_custom_target(harness_version
   BYPRODUCTS ${version_cpp}
   COMMENT "Recording git description")
 
-add_library(harness_cli STATIC ${harness_sources} ${version_cpp})
+# The replay page of `harness view`: viewer/ bundled by node (esbuild) from the npm packages that
+# scripts/install-deps installs from viewer/package-lock.json.
+set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
+set(viewer_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp)
+file(GLOB viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/*)
+find_program(SKILL_NODE node)
+if(NOT SKILL_NODE)
+  message(FATAL_ERROR "node not found: scripts/install-deps installs it (the viewer page is built with node)")
+endif()
+add_custom_command(OUTPUT ${viewer_cpp}
+  COMMAND ${SKILL_NODE} ${viewer_dir}/build.mjs ${viewer_cpp}
+  DEPENDS ${viewer_sources} ${viewer_dir}/build.mjs ${viewer_dir}/package-lock.json
+  COMMENT "Bundling the viewer page (three, uPlot, viewer/src)"
+  VERBATIM)
+set_source_files_properties(${viewer_cpp} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
+add_library(harness_cli STATIC ${harness_sources} ${version_cpp} ${viewer_cpp})
 add_dependencies(harness_cli harness_version)
 # Rewritten after every commit: keep it a one-line compile, without the precompiled header.
 set_source_files_properties(${version_cpp} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

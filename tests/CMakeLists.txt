@@ -71,6 +71,13 @@ add_test(NAME "results: fast results are not stale"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate-results --check --fast --harness $<TARGET_FILE:harness>)
 set_tests_properties("results: fast results are not stale" PROPERTIES LABELS results TIMEOUT 900)
 
+# The replay page of `harness view` in Debian's headless Chromium (skipped, exit 77, without a browser).
+add_test(NAME "viewer: replay page in headless Chromium (bodies, peg pose, tree statuses, screenshot)"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+set_tests_properties("viewer: replay page in headless Chromium (bodies, peg pose, tree statuses, screenshot)"
+  PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
+
 # Install/export rules: another CMake project can find_package(skill_harness) and link skill::<lib>.
 set(consumer_link_flags "")
 if(SKILL_SANITIZE)

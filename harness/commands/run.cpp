@@ -9,7 +9,7 @@ namespace harness {
 
 void addRunCommand(CLI::App& app) {
   struct Options {
-    std::string experiment, out_dir, seeds, shard;
+    std::string experiment, out_dir, seeds, shard, record = "none";
     int jobs = 0;
     std::vector<std::string> sets;
     bool resume = false, quiet = false;
@@ -25,8 +25,11 @@ void addRunCommand(CLI::App& app) {
   cmd->add_flag("--resume", opt->resume, "Continue an interrupted run in --out");
   cmd->add_option("--shard", opt->shard, "Run shard K/N of the runs");
   cmd->add_flag("--quiet", opt->quiet, "No progress on stderr");
+  cmd->add_option("--record", opt->record,
+                  "Trials to record for `harness view`: none, all, failed, first:N, SEED:INSERTION[,...] (default none)");
   cmd->callback([opt] {
     batch::BatchOptions b;
+    b.record = tasks::parseRecordSelection(opt->record);  // before anything is written
     b.experiment_path = opt->experiment;
     b.overrides = opt->sets;
     b.out_dir = opt->out_dir;

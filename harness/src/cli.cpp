@@ -20,6 +20,7 @@ void buildCli(CLI::App& app) {
   addTreeCommand(app);
   addMergeCommand(app);
   addValidateCommand(app);
+  addViewCommand(app);
 }
 
 int runCli(int argc, const char* const* argv) {

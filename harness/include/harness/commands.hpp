@@ -25,6 +25,7 @@ void addPlotCommand(CLI::App& app);
 void addTreeCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 /// Builds the whole CLI. Exposed so tests can parse argument vectors in-process.
 void buildCli(CLI::App& app);

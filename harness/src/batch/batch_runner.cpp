@@ -125,7 +125,7 @@ BatchReport runBatch(const BatchOptions& o, std::ostream& progress_out) {
       [&](std::size_t i, const std::function<void(bool)>& trial_done) {
         const PlannedRun& run = todo[i];
         const RunGroup& group = plan.groups.at(run.group);
-        plan.task->run({*group.spec, group.name, run.run_id, run.seed, runLogPath(out_dir, run), trial_done});
+        plan.task->run({*group.spec, group.name, run.run_id, run.seed, runLogPath(out_dir, run), trial_done, o.record});
       },
       {[&](std::size_t, bool error) { progress.trialDone(error); },
        [&](std::size_t i, const ChildOutcome& out) {

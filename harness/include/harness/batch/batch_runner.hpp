@@ -18,6 +18,7 @@
 #include "common/json_file.hpp"
 #include "harness/batch/run_plan.hpp"
 #include "harness/batch/shard.hpp"
+#include "tasks/recording/record_selection.hpp"
 
 namespace harness::batch {
 
@@ -30,6 +31,7 @@ struct BatchOptions {
   int jobs = 1;                        ///< child processes at once
   bool resume = false;
   bool quiet = false;  ///< no progress line (it is also off when stderr is not a terminal)
+  tasks::RecordSelection record;  ///< --record: trials to record (recording changes no result)
 };
 
 struct RunTiming {

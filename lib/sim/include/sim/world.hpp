@@ -43,6 +43,13 @@ struct Disturbance {
   double drag_stiffness_n_per_m = 20000;
 };
 
+/// One contact point of the last step and the normal force the solver applied there (impulse / dt along
+/// Bullet's normal on B, i.e. the push on body A), world frame. For logs and viewers.
+struct ContactForce {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
+};
+
 /// Live state of one world built from a WorldSpec. Owns the Bullet objects. Not copyable.
 class World {
  public:
@@ -100,6 +107,15 @@ class World {
   /// Robot worlds: puts the arm at rest at `q` (tool with it) and makes that flange pose the set point.
   /// Throws std::invalid_argument without an arm or for a wrong size.
   void resetJointPositions(const Eigen::VectorXd& q);
+  /// The bodies a viewer draws, in the order bodyPoses() reports them: "table", "ring" (when the world has
+  /// one), "flange", "tool", then "part0", "part1"... (tabletop worlds).
+  std::vector<std::string> bodyNames() const;
+  /// Each body's pose, world frame, into `out` (resized once, then allocation-free): the centre of its box
+  /// or cylinder (axis z) shape; the ring's is its true pose (the hole's top-face centre, as GroundTruth).
+  void bodyPoses(std::vector<Eigen::Isometry3d>& out) const;
+  /// The tool's contact points with a positive normal impulse in the last step, appended to `out` (the
+  /// ring's and parts' resting contacts with the table are left out: they carry their weight, nothing more).
+  void appendContactForces(std::vector<ContactForce>& out) const;
 
  private:
   struct Impl;

@@ -20,6 +20,7 @@
 
 #include "common/json_file.hpp"
 #include "tasks/experiment_header.hpp"
+#include "tasks/recording/record_selection.hpp"
 
 namespace tasks {
 
@@ -38,6 +39,9 @@ struct RunRequest {
   std::string log_path;  ///< runs/<run_id>.jsonl; does not exist yet
   /// Call after each trial record is written (progress and error counts).
   std::function<void(bool trial_error)> trial_done;
+  /// `--record`: trials whose recordings go beside the log (runs/<run_id>.i<NNN>.rec and .btlog); tasks that
+  /// cannot record ignore it.
+  RecordSelection record;
 };
 
 /// What a run log says about its run, for --resume, merge and the closing figures.

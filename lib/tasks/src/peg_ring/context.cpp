@@ -55,6 +55,7 @@ void PegRingContext::physicsStep() {
   world_->step();
   ++steps_;
   wrench_ = readSensor();
+  if (recorder_ && recorder_->due(now())) recordFrame();
   if (descent_ != DescentState::Running) return;
   const double t = now();
   if (contact_time_s_ < 0 && motion_.guardTripped()) {
@@ -79,18 +80,21 @@ Eigen::Vector3d PegRingContext::approachPoint(const Eigen::Vector2d& xy) const {
 Eigen::Vector3d PegRingContext::tipPosition() const { return world_->toolTipPose().translation(); }
 
 void PegRingContext::startTransfer() {
+  active_skill_ = 1;
   const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
   motion_.start(skills_.transfer, from, approachPoint(target_xy_m_), spec_.motion.transfer_duration_s,
                 world_spec_.dt_s, spec_.motion.transfer_shape_scale);
 }
 
 void PegRingContext::startRetract() {
+  active_skill_ = 3;
   const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
   motion_.start(skills_.retract, from, approachPoint(from.head<2>()), spec_.motion.retract_duration_s,
                 world_spec_.dt_s, spec_.motion.retract_shape_scale);
 }
 
 void PegRingContext::startDescent() {
+  active_skill_ = 2;
   const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
   const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
   motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,

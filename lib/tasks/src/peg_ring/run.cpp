@@ -3,11 +3,15 @@
 #include <cmath>
 #include <random>
 
+#include "bt/btlog.hpp"
 #include "bt/factory.hpp"
+#include "bt/trace.hpp"
 #include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/nodes.hpp"
+#include "tasks/peg_ring/record_json.hpp"
+#include "tasks/recording/scene.hpp"
 
 namespace tasks::peg_ring {
 namespace {
@@ -47,6 +51,39 @@ Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec,
   header.calibration_sim_time_s += ctx.now();
   ctx.endTrial();
   return ctx.decisionWrench();
+}
+
+common::Json treeJson(const bt::Tree& tree) {
+  common::Json nodes = common::Json::array();
+  std::vector<int> parent(tree.nodes().size(), -1);
+  for (const bt::Node* n : tree.nodes())
+    for (const bt::Node* c : n->children()) parent[static_cast<std::size_t>(c->uid())] = n->uid();
+  for (const bt::Node* n : tree.nodes())
+    nodes.push_back({{"uid", n->uid()}, {"parent", parent[static_cast<std::size_t>(n->uid())]}, {"name", n->name()},
+                     {"id", n->registrationId()}, {"category", bt::toString(n->category())}});
+  return nodes;
+}
+
+// The header of a recorded trial: the scene, the run's setup, the trial's record and its tick trace.
+common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, const sim::World& world,
+                             const bt::Tree& tree, const bt::TickTrace& trace, const TrialRecord& rec) {
+  common::Json transitions = common::Json::array();
+  for (const bt::Transition& t : trace.transitions())
+    transitions.push_back({t.t_s, t.uid, static_cast<int>(t.to)});
+  return {{"task", "peg_ring"},
+          {"experiment", run.experiment},
+          {"group", run.group},
+          {"run_id", run.run_id},
+          {"seed", run.seed},
+          {"policy", run.policy},
+          {"insertion", rec.insertion},
+          {"bodies", sceneJson(world)},
+          {"thresholds", {{"contact_threshold_n", spec.sensing.contact_threshold_n},
+                          {"success_threshold_n", spec.sensing.success_threshold_n},
+                          {"torque_length_m", spec.sensing.torque_length_m}}},
+          {"run_header", toJson(run)},
+          {"trial", toJson(rec)},
+          {"tree", {{"main_tree_id", tree.mainTreeId()}, {"nodes", treeJson(tree)}, {"transitions", transitions}}}};
 }
 
 Eigen::Vector2d trueCentre(sim::World& world) { return world.groundTruth().ring_pose.translation().head<2>(); }
@@ -131,6 +168,12 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   policy->calibrate(samples);
   if (callbacks.on_header) callbacks.on_header(header);
 
+  const RunRecording* recording = callbacks.recording;
+  std::unique_ptr<TrialRecorder> recorder;
+  if (recording && !recording->selection.off())
+    recorder = std::make_unique<TrialRecorder>(
+        recording->rate_hz, PegRingContext::recordChannels(sim::World(world_spec, cal_seed).bodyNames()));
+
   RunTotals totals{header.calibration_steps, header.calibration_sim_time_s};
   const int budget = spec.trials.max_attempts;
   const double time_limit_s = budget * spec.motion.attempt_timeout_s;
@@ -142,6 +185,12 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
     ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
     ctx.beginTrial(&rec);
     tree.haltTree();
+    std::unique_ptr<bt::TickTrace> trace;  // attached only while a recorded trial runs
+    if (recorder && recording->selection.captures(seed, i)) {
+      recorder->reset();
+      trace = std::make_unique<bt::TickTrace>(tree, 4096);
+      ctx.setRecorder(recorder.get());
+    }
     try {
       rec.ring_center_m = trueCentre(ctx.world());
       rec.start_point_m = rec.ring_center_m +
@@ -175,6 +224,13 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
     rec.model_samples = policy->modelSamples();
     rec.steps = ctx.steps() - steps0;
     rec.sim_time_s = ctx.now();
+    if (trace) {
+      ctx.setRecorder(nullptr);
+      if (recording->selection.keeps(seed, i, rec.success) && recording->on_recording)
+        recording->on_recording(rec, recorder->encode(recordingHeader(spec, header, ctx.world(), tree, *trace, rec)),
+                                bt::encodeBtLog(tree, trace->transitions(), 0));
+      trace.reset();
+    }
     ctx.endTrial();
     totals.steps += rec.steps;
     totals.sim_time_s += rec.sim_time_s;

@@ -1,6 +1,10 @@
 #include "tasks/peg_ring/task.hpp"
 
+#include <cstdio>
+#include <filesystem>
+
 #include "bt/factory.hpp"
+#include "common/atomic_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "sim/world_spec.hpp"
 #include "tasks/node_registry.hpp"
@@ -39,6 +43,15 @@ class PegRingTask final : public Task {
 
   void run(const RunRequest& req) const override {
     RunLogWriter writer(req.log_path);
+    RunRecording recording;
+    recording.selection = req.record;
+    recording.on_recording = [&](const TrialRecord& t, const std::string& rec, const std::string& btlog) {
+      char suffix[32];
+      std::snprintf(suffix, sizeof suffix, ".i%03d.", t.insertion);
+      const std::string base = (std::filesystem::path(req.log_path).parent_path() / (req.run_id + suffix)).string();
+      common::writeFileAtomic(base + "btlog", btlog);
+      common::writeFileAtomic(base + "rec", rec);
+    };
     runPegRing(specOf(req.spec), req.group, req.seed,
                {[&](const RunHeader& h) {
                   RunHeader header = h;  // the runner's id names the file; the header must say the same
@@ -48,7 +61,8 @@ class PegRingTask final : public Task {
                 [&](const TrialRecord& t) {
                   writer.write(t);
                   req.trial_done(!t.error.empty());
-                }});
+                },
+                req.record.off() ? nullptr : &recording});
   }
 
   LogStatus inspectLog(const std::string& path) const override {

@@ -11,6 +11,7 @@
 #include "tasks/peg_ring/guarded_motion.hpp"
 #include "tasks/peg_ring/policy.hpp"
 #include "tasks/peg_ring/records.hpp"
+#include "tasks/recording/trial_recording.hpp"
 
 namespace tasks::peg_ring {
 
@@ -42,6 +43,11 @@ class PegRingContext {
   /// settle-window averaging. Allocation-free.
   void physicsStep();
   long long steps() const { return steps_; }
+
+  /// Frames of the trial go to `recorder` (nullptr: off) at its rate, from the trial clock (recording.cpp).
+  void setRecorder(TrialRecorder* recorder) { recorder_ = recorder; }
+  /// The channels recordFrame() fills, for a recorder of this world's bodies.
+  static std::vector<RecordChannel> recordChannels(const std::vector<std::string>& body_names);
 
   // --- motions (all of the peg tip, world frame) ---
   double ringTopZ() const { return ring_top_z_m_; }
@@ -79,6 +85,7 @@ class PegRingContext {
  private:
   Eigen::Vector3d flangeFromTip(const Eigen::Vector3d& tip) const;
   Wrench readSensor() const;
+  void recordFrame();
 
   const ExperimentSpec& spec_;
   const sim::WorldSpec& world_spec_;
@@ -109,6 +116,11 @@ class PegRingContext {
   bool last_success_ = false;
   std::vector<AttemptObservation> observations_;
   TrialRecord* record_ = nullptr;
+
+  TrialRecorder* recorder_ = nullptr;
+  int active_skill_ = 0;  ///< recorded: 0 none, 1 transfer, 2 descend, 3 retract
+  std::vector<Eigen::Isometry3d> body_poses_;
+  std::vector<sim::ContactForce> contact_forces_;
 };
 
 }  // namespace tasks::peg_ring

@@ -13,12 +13,23 @@
 
 #include "tasks/experiment_spec.hpp"
 #include "tasks/peg_ring/records.hpp"
+#include "tasks/recording/record_selection.hpp"
 
 namespace tasks::peg_ring {
+
+/// Which trials to record and where their files go (`harness run --record`). Recording reads the world
+/// and the tree; it never changes what a trial does.
+struct RunRecording {
+  RecordSelection selection;
+  double rate_hz = 100;
+  /// A kept trial: its recording (.rec bytes) and its tick trace as a BehaviorTree.CPP FileLogger2 log.
+  std::function<void(const TrialRecord&, const std::string& rec, const std::string& btlog)> on_recording;
+};
 
 struct RunCallbacks {
   std::function<void(const RunHeader&)> on_header;
   std::function<void(const TrialRecord&)> on_trial;
+  const RunRecording* recording = nullptr;  ///< nullptr: record nothing
 };
 
 struct RunTotals {

@@ -1,0 +1,144 @@
+// Opens a `harness view` page in headless Chromium and checks it against the files it was made from:
+//   * no JavaScript error or console error;
+//   * the scene holds the recorded trial's bodies;
+//   * seeking to a recorded frame's time puts the peg at the recorded pose (<= 0.1 mm), for several frames;
+//   * the tree panel shows, at those times, the statuses the trial's .btlog (the C++ tick trace) gives;
+//   * a screenshot of the page, and of the 3-D canvas alone, is not blank;
+// and reports the requestAnimationFrame rate while the trial plays.
+// Usage: node browser_test.mjs CHROMIUM PAGE.html RESULT_DIR SCREENSHOT.png
+import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { launchChromium } from './cdp.mjs';
+import { decodePng, colourStats } from './png.mjs';
+
+const [chromium, page, resultDir, screenshot] = process.argv.slice(2);
+const failures = [];
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures.push(what);
+};
+
+function readRecording(path) {
+  const b = readFileSync(path);
+  const h = b.readUInt32LE(8);
+  const header = JSON.parse(b.toString('utf8', 12, 12 + h));
+  const offsets = {};
+  let stride = 0;
+  for (const c of header.channels) { offsets[c.name] = stride; stride += c.size; }
+  const frames = new Float32Array(b.buffer.slice(b.byteOffset + 12 + h, b.byteOffset + 12 + h + 4 * header.frame_count * stride));
+  return { header, stride, offsets, frames, at: (k, name, n) => Array.from(frames.subarray(k * stride + offsets[name], k * stride + offsets[name] + n)) };
+}
+
+function readBtlog(path) {
+  const b = readFileSync(path);
+  if (b.toString('latin1', 0, 18) !== 'BTCPP4-FileLogger2') throw new Error(`${path}: not a FileLogger2 log`);
+  const xmlSize = b.readUInt32LE(19);
+  const records = [];
+  for (let at = 23 + xmlSize + 8; at + 9 <= b.length; at += 9)
+    records.push({ t_us: b.readUIntLE(at, 6), uid: b.readUInt16LE(at + 6), status: b[at + 8] });
+  return records;
+}
+
+const names = ['IDLE', 'RUNNING', 'SUCCESS', 'FAILURE'];
+function btlogStatuses(records, nodes, t) {
+  const status = new Array(nodes).fill('IDLE');
+  for (const r of records) if (r.t_us <= t * 1e6 + 0.5) status[r.uid - 1] = names[r.status];
+  return status;
+}
+
+const runs = join(resultDir, 'runs');
+const recFile = readdirSync(runs).filter((f) => f.endsWith('.rec')).sort()[0];
+const rec = readRecording(join(runs, recFile));
+const btlog = readBtlog(join(runs, recFile.replace(/\.rec$/, '.btlog')));
+const trialId = `${recFile.replace(/\.i\d+\.rec$/, '')}:${Number(recFile.match(/\.i(\d+)\.rec$/)[1])}`;
+
+const browser = launchChromium(chromium, ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--enable-logging=stderr', '--v=0', '--window-size=1400,1100', '--hide-scrollbars', '--no-first-run',
+  `--user-data-dir=${resolve(screenshot, '..', 'chromium-profile')}`, 'about:blank']);
+const errors = [];
+const timeout = setTimeout(() => { console.log('FAIL timed out'); process.exit(1); }, 120000);
+try {
+  const { targetId } = await browser.send('Target.createTarget', { url: 'about:blank' });
+  const { sessionId } = await browser.send('Target.attachToTarget', { targetId, flatten: true });
+  const send = (m, p) => browser.send(m, p, sessionId);
+  browser.on((msg) => {
+    if (msg.sessionId !== sessionId) return;
+    if (msg.method === 'Runtime.exceptionThrown') errors.push(msg.params.exceptionDetails.exception?.description ?? msg.params.exceptionDetails.text);
+    if (msg.method === 'Runtime.consoleAPICalled' && (msg.params.type === 'error' || msg.params.type === 'assert'))
+      errors.push(msg.params.args.map((a) => a.value ?? a.description).join(' '));
+    if (msg.method === 'Log.entryAdded' && msg.params.entry.level === 'error') errors.push(msg.params.entry.text);
+  });
+  await send('Runtime.enable');
+  await send('Log.enable');
+  await send('Page.enable');
+  await send('Emulation.setDeviceMetricsOverride', { width: 1400, height: 1100, deviceScaleFactor: 1, mobile: false });
+  await send('Page.navigate', { url: 'file://' + resolve(page) });
+  const evaluate = async (expr) => {
+    const r = await send('Runtime.evaluate', { expression: expr, awaitPromise: true, returnByValue: true });
+    if (r.exceptionDetails) throw new Error(`${expr}: ${r.exceptionDetails.exception?.description ?? r.exceptionDetails.text}`);
+    return r.result.value;
+  };
+  let ready = false;
+  for (let i = 0; i < 200 && !ready; ++i) {
+    ready = await evaluate('!!(window.viewer && window.viewer.ready)');
+    if (!ready) await new Promise((r) => setTimeout(r, 100));
+  }
+  check(ready, 'the page sets up window.viewer');
+  if (!ready) throw new Error('no viewer');
+  check(await evaluate('window.viewer.webgl()'), 'a WebGL context');
+  const trials = await evaluate('window.viewer.trials()');
+  console.log(`     ${trials.length} trial(s) in the page; checking ${trialId}`);
+  check(trials.includes(trialId), `the trial picker lists ${trialId}`);
+  await evaluate(`window.viewer.loadTrial(${JSON.stringify(trialId)})`);
+
+  const expected = rec.header.bodies.map((b) => b.name).sort();
+  const bodies = (await evaluate('window.viewer.bodies()')).sort();
+  check(JSON.stringify(bodies) === JSON.stringify(expected), `the scene holds the recorded bodies (${expected.join(', ')}); page: ${bodies.join(', ')}`);
+
+  const n = rec.header.frame_count, nodes = rec.header.tree.nodes.length;
+  let moved = 0;
+  for (const k of [0, Math.floor(n / 3), Math.floor(n / 2), Math.floor((2 * n) / 3), n - 1]) {
+    const t = rec.frames[k * rec.stride];
+    await evaluate(`window.viewer.seek(${t})`);
+    const pose = await evaluate(`window.viewer.bodyPose('tool')`);
+    const want = rec.at(k, 'pose:tool', 3);
+    const err = Math.hypot(...pose.position.map((v, i) => v - want[i]));
+    check(err <= 1e-4, `t = ${t.toFixed(3)} s (frame ${k}): peg at the recorded pose, error ${(err * 1e3).toFixed(4)} mm`);
+    if (Math.hypot(...want.map((v, i) => v - rec.at(0, 'pose:tool', 3)[i])) > 1e-3) ++moved;
+    const shown = await evaluate('window.viewer.treeStatuses()');
+    const fromLog = btlogStatuses(btlog, nodes, t);
+    check(JSON.stringify(shown) === JSON.stringify(fromLog), `t = ${t.toFixed(3)} s: the tree panel shows the .btlog statuses [${fromLog.join(' ')}]`);
+  }
+  check(moved >= 2, 'the peg moves during the trial (the pose check is not trivial)');
+
+  // The screenshot at the hardest press of the trial: the wrench and contact arrows are on.
+  let press = 0;
+  for (let k = 0, best = -1; k < n; ++k) {
+    const f = Math.hypot(...rec.at(k, 'wrench_measured', 3));
+    if (f > best) { best = f; press = k; }
+  }
+  await evaluate(`window.viewer.seek(${rec.frames[press * rec.stride]})`);
+  await new Promise((r) => setTimeout(r, 300));
+  const shot = Buffer.from((await send('Page.captureScreenshot', { format: 'png' })).data, 'base64');
+  writeFileSync(screenshot, shot);
+  const rect = await evaluate(`(() => { const r = document.querySelector('#scene canvas').getBoundingClientRect(); return {x: r.x, y: r.y, width: r.width, height: r.height}; })()`);
+  const canvas = Buffer.from((await send('Page.captureScreenshot', { format: 'png', clip: { ...rect, scale: 1 } })).data, 'base64');
+  // Blank = one colour (a page or a WebGL canvas that drew nothing); drawn = many, none covering it all.
+  const pageStats = colourStats(decodePng(shot)), canvasStats = colourStats(decodePng(canvas));
+  const drawn = (s) => s.distinct >= 8 && s.dominantShare < 0.9;
+  const describe = (s) => `${s.distinct} colours, the commonest on ${(100 * s.dominantShare).toFixed(0)} % of the pixels`;
+  check(drawn(pageStats), `the screenshot is not blank (${describe(pageStats)}): ${screenshot}`);
+  check(drawn(canvasStats), `the 3-D canvas is not blank (${describe(canvasStats)})`);
+
+  const fps = await evaluate('window.viewer.measureFps(2000)');
+  console.log(`     playback: ${fps.fps.toFixed(1)} frames/s (requestAnimationFrame, ${fps.frames} frames in ${fps.seconds.toFixed(2)} s, ${trials.length} trials in the page)`);
+  check(errors.length === 0, `no JavaScript error in the console${errors.length ? ': ' + errors.join(' | ') : ''}`);
+} catch (e) {
+  check(false, `the test ran: ${e.message}`);
+  console.log(browser.stderr().split('\n').filter((l) => /ERROR|error/.test(l)).slice(0, 20).join('\n'));
+} finally {
+  clearTimeout(timeout);
+  await browser.close();
+}
+console.log(failures.length ? `${failures.length} check(s) failed` : 'all checks passed');
+process.exit(failures.length ? 1 : 0);

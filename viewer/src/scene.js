@@ -1,0 +1,158 @@
+// The 3-D world: bodies from the recording's scene description, posed frame by frame; the wrench at the
+// sensor and the contact forces as arrows.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { channel } from './recording.js';
+
+const MATERIALS = {
+  table: 0xc8b89a, ring: 0x8a9bb0, flange: 0x555a60, tool: 0xd08a3c, part: 0x4f9d69,
+};
+const MAX_CONTACTS = 32;
+const FORCE_M_PER_N = 0.004, TORQUE_M_PER_NM = 0.2;
+
+function ringGeometry(b) {
+  const shape = new THREE.Shape();
+  shape.absarc(0, 0, b.outer_diameter_m / 2, 0, Math.PI * 2, false);
+  const hole = new THREE.Path();
+  hole.absarc(0, 0, b.inner_diameter_m / 2, 0, Math.PI * 2, true);
+  shape.holes.push(hole);
+  const g = new THREE.ExtrudeGeometry(shape, { depth: b.height_m, bevelEnabled: false, curveSegments: 48 });
+  g.translate(0, 0, -b.height_m);  // the pose is the hole's top-face centre
+  return g;
+}
+
+function bodyGeometry(b) {
+  switch (b.shape) {
+    case 'box': return new THREE.BoxGeometry(...b.size_m);
+    case 'cylinder': return new THREE.CylinderGeometry(b.diameter_m / 2, b.diameter_m / 2, b.length_m, 48).rotateX(Math.PI / 2);
+    case 'sphere': return new THREE.SphereGeometry(b.diameter_m / 2, 32, 16);
+    case 'ring': return ringGeometry(b);
+    default: throw new Error('unknown shape ' + b.shape);
+  }
+}
+
+function setPose(object, p) {
+  object.position.set(p[0], p[1], p[2]);
+  object.quaternion.set(p[3], p[4], p[5], p[6]);
+}
+
+export class SceneView {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xf4f5f7);
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.005, 20);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(0.3, -0.5, 1.0);
+    this.scene.add(sun);
+    this.bodies = new THREE.Group();
+    this.scene.add(this.bodies);
+    this.force = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0xd62728, 0.006, 0.004);
+    this.torque = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0x9467bd, 0.006, 0.004);
+    this.force.name = 'wrench_force';
+    this.torque.name = 'wrench_torque';
+    this.scene.add(this.force, this.torque);
+    this.setPoint = new THREE.Mesh(new THREE.SphereGeometry(0.0015, 12, 8), new THREE.MeshBasicMaterial({ color: 0x1f77b4 }));
+    this.setPoint.name = 'dmp_set_point';
+    this.scene.add(this.setPoint);
+    this.contacts = [];
+    for (let i = 0; i < MAX_CONTACTS; ++i) {
+      const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0x2ca02c, 0.003, 0.002);
+      a.visible = false;
+      this.contacts.push(a);
+      this.scene.add(a);
+    }
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize() {
+    const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.renderer.domElement.style.width = '100%';
+    this.renderer.domElement.style.height = '100%';
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  load(rec) {
+    this.rec = rec;
+    for (const child of [...this.bodies.children]) {
+      child.geometry.dispose();
+      this.bodies.remove(child);
+    }
+    this.meshes = {};
+    this.flangeHalfHeight = 0.5 * (rec.header.bodies.find((b) => b.name === 'flange')?.size_m[2] ?? 0);
+    for (const b of rec.header.bodies) {
+      const kind = b.name.startsWith('part') ? 'part' : b.name;
+      // Lambert shading: a software renderer (Chromium's SwiftShader, no GPU) keeps up with it.
+      const mesh = new THREE.Mesh(bodyGeometry(b), new THREE.MeshLambertMaterial({ color: MATERIALS[kind] ?? 0x999999 }));
+      mesh.name = b.name;
+      if (b.pose) setPose(mesh, b.pose);
+      this.bodies.add(mesh);
+      this.meshes[b.name] = mesh;
+    }
+    // Look at the ring (or the table's centre) from the front, above.
+    const ring = rec.header.bodies.find((b) => b.shape === 'ring');
+    const k0 = 0;
+    const target = ring ? new THREE.Vector3(...channel(rec, k0, 'pose:ring', 3)) : new THREE.Vector3(...rec.header.bodies[0].pose.slice(0, 3));
+    this.camera.position.set(target.x + 0.16, target.y - 0.30, target.z + 0.20);
+    this.controls.target.copy(target);
+    this.controls.update();
+  }
+
+  show(k) {
+    const rec = this.rec;
+    for (const name of Object.keys(this.meshes)) {
+      const key = 'pose:' + name;
+      if (key in rec.offsets) setPose(this.meshes[name], channel(rec, k, key, 7));
+    }
+    // The sensor frame is the flange's mount face, half the flange's height below its centre.
+    const body = channel(rec, k, 'pose:flange', 7);
+    const q = new THREE.Quaternion(body[3], body[4], body[5], body[6]);
+    const mount = new THREE.Vector3(0, 0, -this.flangeHalfHeight).applyQuaternion(q);
+    const flange = [body[0] + mount.x, body[1] + mount.y, body[2] + mount.z];
+    const w = channel(rec, k, 'wrench_measured', 6);
+    this.arrow(this.force, flange, new THREE.Vector3(w[0], w[1], w[2]).applyQuaternion(q), FORCE_M_PER_N);
+    this.arrow(this.torque, flange, new THREE.Vector3(w[3], w[4], w[5]).applyQuaternion(q), TORQUE_M_PER_NM);
+    const sp = channel(rec, k, 'dmp_set_point', 3);
+    this.setPoint.position.set(sp[0], sp[1], sp[2]);
+    this.setPoint.visible = channel(rec, k, 'skill', 1)[0] > 0;
+    const c0 = rec.contactStart[k], c1 = rec.contactStart[k + 1];
+    for (let i = 0; i < MAX_CONTACTS; ++i) {
+      const a = this.contacts[i];
+      a.visible = c0 + i < c1;
+      if (!a.visible) continue;
+      const c = rec.contacts.subarray(6 * (c0 + i), 6 * (c0 + i) + 6);
+      this.arrow(a, c, new THREE.Vector3(c[3], c[4], c[5]), FORCE_M_PER_N);
+    }
+  }
+
+  arrow(helper, origin, vector, scale) {
+    const length = vector.length() * scale;
+    helper.visible = length > 1e-4;
+    if (!helper.visible) return;
+    helper.position.set(origin[0], origin[1], origin[2]);
+    helper.setDirection(vector.normalize());
+    helper.setLength(length, Math.min(0.006, 0.4 * length), Math.min(0.004, 0.25 * length));
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /// World pose of a body's mesh, as drawn.
+  pose(name) {
+    const m = this.meshes[name];
+    m.updateMatrixWorld();
+    const p = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3();
+    m.matrixWorld.decompose(p, q, s);
+    return { position: p.toArray(), quaternion: q.toArray() };
+  }
+}
