@@ -52,7 +52,7 @@ const rec = readRecording(join(runs, recFile));
 const btlog = readBtlog(join(runs, recFile.replace(/\.rec$/, '.btlog')));
 const trialId = `${recFile.replace(/\.i\d+\.rec$/, '')}:${Number(recFile.match(/\.i(\d+)\.rec$/)[1])}`;
 
-const browser = launchChromium(chromium, ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+const browser = launchChromium(chromium, ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing',
   '--enable-logging=stderr', '--v=0', '--window-size=1400,1100', '--hide-scrollbars', '--no-first-run',
   `--user-data-dir=${resolve(screenshot, '..', 'chromium-profile')}`, 'about:blank']);
 const errors = [];

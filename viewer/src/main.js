@@ -104,8 +104,11 @@ class Viewer {
       if (this.t >= this.duration()) { this.t = this.duration(); this.toggle(); }
       this.dirty = true;
     }
-    if (this.dirty && this.rec) this.update();
-    this.scene.render();
+    // Draw only what changed: a paused page costs nothing per frame.
+    if (this.dirty && this.rec) {
+      this.update();
+      this.scene.render();
+    }
     if (this.rafTimes) this.rafTimes.push(now);
     requestAnimationFrame((n) => this.frame(n));
   }
@@ -140,6 +143,7 @@ function installHook(viewer) {
     treeStatuses: () => viewer.tree.displayed(),
     statusNames: STATUS,
     webgl: () => !!viewer.scene.renderer.getContext(),
+    resizes: () => viewer.scene.resizes,
     /// Milliseconds per call of each part of a frame, averaged over n frames of the trial (for benchmarks).
     profile: (n) => {
       const parts = {

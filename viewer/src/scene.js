@@ -39,14 +39,21 @@ function setPose(object, p) {
 export class SceneView {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer = new THREE.WebGLRenderer({ antialias: false });
+    // A software renderer (SwiftShader: headless Chromium, machines without a GPU) keeps the frame rate at
+    // half the resolution; a GPU gets the display's.
+    const gl = this.renderer.getContext();
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    this.software = /SwiftShader|llvmpipe|software/i.test(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : '');
+    this.renderer.setPixelRatio(this.software ? 0.5 : window.devicePixelRatio || 1);
     container.appendChild(this.renderer.domElement);
+    Object.assign(this.renderer.domElement.style, { display: 'block', width: '100%', height: '100%' });
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f5f7);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.005, 20);
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.addEventListener('change', () => this.render());
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(0.3, -0.5, 1.0);
@@ -74,11 +81,14 @@ export class SceneView {
 
   resize() {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    if (w === this.width && h === this.height) return;  // a new drawing buffer only when the size changed
+    this.width = w;
+    this.height = h;
+    this.resizes = (this.resizes ?? 0) + 1;
     this.renderer.setSize(w, h, false);
-    this.renderer.domElement.style.width = '100%';
-    this.renderer.domElement.style.height = '100%';
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.render();
   }
 
   load(rec) {
