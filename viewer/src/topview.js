@@ -1,14 +1,7 @@
 // Peg-ring from above, in millimetres around the ring's true centre: the hole, the calibration probes, the
 // trial's attempt points (numbered), the policy's predicted corrections, and the peg where it is now.
+import { el } from './svg.js';
 import { channel } from './recording.js';
-
-const SVG = 'http://www.w3.org/2000/svg';
-function el(tag, attrs, parent) {
-  const e = document.createElementNS(SVG, tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (parent) parent.appendChild(e);
-  return e;
-}
 
 export class TopView {
   constructor(container) {

@@ -1,16 +1,10 @@
 // The behavior tree drawn with the paper's Table I symbols (Sequence →, Selector/Fallback ?, Parallel ⇉,
 // Action □, Condition ○), each node filled by its status at the current time.
-const SVG = 'http://www.w3.org/2000/svg';
+import { el } from './svg.js';
+
 const FILL = { IDLE: '#e6e8eb', RUNNING: '#ffd24d', SUCCESS: '#6cc070', FAILURE: '#e5605a' };
 const SYMBOL = { Sequence: '→', ReactiveSequence: '→', SequenceWithMemory: '→', Fallback: '?', ReactiveFallback: '?', Parallel: '⇉' };
 const STATUS_NAMES = ['IDLE', 'RUNNING', 'SUCCESS', 'FAILURE'];
-
-function el(tag, attrs, parent) {
-  const e = document.createElementNS(SVG, tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (parent) parent.appendChild(e);
-  return e;
-}
 
 export class TreeView {
   constructor(container) {
