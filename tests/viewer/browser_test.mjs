@@ -110,6 +110,17 @@ try {
     check(JSON.stringify(shown) === JSON.stringify(fromLog), `t = ${t.toFixed(3)} s: the tree panel shows the .btlog statuses [${fromLog.join(' ')}]`);
   }
   check(moved >= 2, 'the peg moves during the trial (the pose check is not trivial)');
+  // Around tick times where the tree changes: 0.5 ms before and after, the panel follows the .btlog.
+  const ticks = [...new Set(btlog.map((r) => r.t_us))];
+  let agree = 0, asked = 0;
+  for (let i = 1; i < ticks.length; i += Math.max(1, Math.floor(ticks.length / 8))) {
+    for (const t of [ticks[i] / 1e6 - 5e-4, ticks[i] / 1e6 + 5e-4]) {
+      await evaluate(`window.viewer.seek(${t})`);
+      agree += JSON.stringify(await evaluate('window.viewer.treeStatuses()')) === JSON.stringify(btlogStatuses(btlog, nodes, t)) ? 1 : 0;
+      ++asked;
+    }
+  }
+  check(asked >= 8 && agree === asked, `around ${asked / 2} status changes the tree panel shows the .btlog statuses (${agree} of ${asked})`);
 
   // The screenshot at the hardest press of the trial: the wrench and contact arrows are on.
   let press = 0;
