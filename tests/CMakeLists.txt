@@ -77,6 +77,11 @@ add_test(NAME "viewer: replay page in headless Chromium (bodies, peg pose, tree 
           ${CMAKE_CURRENT_BINARY_DIR}/viewer)
 set_tests_properties("viewer: replay page in headless Chromium (bodies, peg pose, tree statuses, screenshot)"
   PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
+add_test(NAME "viewer: the URDF arm's links drawn at their recorded poses in headless Chromium"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer_arm arm)
+set_tests_properties("viewer: the URDF arm's links drawn at their recorded poses in headless Chromium"
+  PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
 
 # Install/export rules: another CMake project can find_package(skill_harness) and link skill::<lib>.
 set(consumer_link_flags "")

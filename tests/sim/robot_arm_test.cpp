@@ -2,6 +2,7 @@
 // DH table, the impedance controller's statics, joint limits, singularities, the wrist sensor, and
 // determinism. Every check goes through the public World API.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -16,22 +17,28 @@ sim::WorldSpec armWorld(std::vector<std::string> overrides = {}) {
   return sim_test::pegRing(overrides);
 }
 
-// The UR5e's standard DH table as Universal Robots publishes it, typed here independently of the URDF.
-Eigen::Isometry3d dhForwardKinematics(const Eigen::VectorXd& q) {
+// The UR5e's standard DH table as Universal Robots publishes it, typed here independently of the URDF:
+// DH frames 0 (the base, turned by base_yaw_rad) to 6.
+std::vector<Eigen::Isometry3d> dhFrames(const Eigen::VectorXd& q) {
   const double a[6] = {0, -0.425, -0.3922, 0, 0, 0};
   const double d[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
   const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // base_yaw_rad
+  std::vector<Eigen::Isometry3d> frames{t};
   for (int i = 0; i < 6; ++i) {
     Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
     link.rotate(Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()));
     link.translate(Eigen::Vector3d(a[i], 0, d[i]));
     link.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-    t = t * link;
+    frames.push_back(frames.back() * link);
   }
+  return frames;
+}
+
+Eigen::Isometry3d dhForwardKinematics(const Eigen::VectorXd& q) {
   // The world's flange frame faces away from the tool: DH frame 6 turned by pi about x.
-  return t * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX());
+  return dhFrames(q).back() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX());
 }
 
 double maxDrift(sim::World& world, double seconds, const Eigen::Vector3d& from) {
@@ -67,6 +74,53 @@ TEST_CASE("arm forward kinematics matches the DH table for 100 random configurat
     worst_rad = std::max(worst_rad, Eigen::AngleAxisd(expected.linear().transpose() * got.linear()).angle());
   }
   INFO("worst position error " << worst_m << " m, rotation " << worst_rad << " rad");
+  CHECK(worst_m <= 1e-9);
+  CHECK(worst_rad <= 1e-8);
+}
+
+TEST_CASE("the arm's link bodies are named by the URDF and posed at the DH frames", "[sim][robot][recording]") {
+  sim::World world(armWorld(), 1);
+  const std::vector<std::string> names = world.bodyNames();
+  const std::vector<std::string> links{"link:base_link", "link:link1", "link:link2", "link:link3",
+                                       "link:link4",     "link:link5", "link:link6", "link:flange"};
+  REQUIRE(world.staticBodyCount() == 2);
+  CHECK(names[1] == links[0]);  // the base never moves: among the static bodies
+  CHECK(std::vector<std::string>(names.end() - 7, names.end()) == std::vector<std::string>(links.begin() + 1, links.end()));
+  CHECK(std::find(names.begin(), names.end(), "flange") == names.end());  // no free flange body on an arm
+  // Shapes from the URDF's collision elements: link2 is a 0.05 m cylinder of 0.3 m, turned onto x.
+  const std::vector<sim::ShapePrimitive> upper_arm = world.linkShapes("link:link2");
+  REQUIRE(upper_arm.size() == 1);
+  CHECK(upper_arm[0].kind == sim::ShapePrimitive::Kind::cylinder);
+  CHECK(upper_arm[0].radius_m == Approx(0.05));
+  CHECK(upper_arm[0].length_m == Approx(0.3));
+  CHECK(upper_arm[0].origin.translation().isApprox(Eigen::Vector3d(-0.2125, 0, 0.135)));
+  CHECK(world.linkShapes("link:flange").empty());
+  CHECK_THROWS_AS(world.linkShapes("tool"), std::invalid_argument);
+
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::vector<Eigen::Isometry3d> poses;
+  double worst_m = 0, worst_rad = 0;
+  for (int n = 0; n < 20; ++n) {
+    Eigen::VectorXd q(6);
+    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+    world.resetJointPositions(q);
+    world.bodyPoses(poses);
+    REQUIRE(poses.size() == names.size());
+    const std::vector<Eigen::Isometry3d> dh = dhFrames(q);
+    // Link i's frame is DH frame i-1 turned by q_i about its z (the URDF's convention); the flange link is
+    // DH frame 6 turned by pi about x.
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      Eigen::Isometry3d expected = dh[std::min<std::size_t>(l == 0 ? 0 : l - 1, 6)];
+      if (l >= 1 && l <= 6) expected.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(l - 1)], Eigen::Vector3d::UnitZ()));
+      if (l == 7) expected = dhForwardKinematics(q);
+      const auto at = std::find(names.begin(), names.end(), links[l]) - names.begin();
+      const Eigen::Isometry3d& got = poses[static_cast<std::size_t>(at)];
+      worst_m = std::max(worst_m, (expected.translation() - got.translation()).norm());
+      worst_rad = std::max(worst_rad, Eigen::AngleAxisd(expected.linear().transpose() * got.linear()).angle());
+    }
+  }
+  INFO("worst link position error " << worst_m << " m, rotation " << worst_rad << " rad");
   CHECK(worst_m <= 1e-9);
   CHECK(worst_rad <= 1e-8);
 }

@@ -1,7 +1,9 @@
 // Opens a `harness view` page in headless Chromium and checks it against the files it was made from:
 //   * no JavaScript error or console error;
 //   * the scene holds the recorded trial's bodies;
-//   * seeking to a recorded frame's time puts the peg at the recorded pose (<= 0.1 mm), for several frames;
+//   * seeking to a recorded frame's time puts the peg at the recorded pose (<= 0.1 mm), for several frames,
+//     and every other moving body (an arm's links, each collision primitive at its origin in the link) too;
+//   * the bodies that never move (the table, an arm's base) are where the header puts them;
 //   * the tree panel shows, at those times, the statuses the trial's .btlog (the C++ tick trace) gives;
 //   * a screenshot of the page, and of the 3-D canvas alone, is not blank;
 // and reports the requestAnimationFrame rate while the trial plays.
@@ -45,6 +47,21 @@ function btlogStatuses(records, nodes, t) {
   for (const r of records) if (r.t_us <= t * 1e6 + 0.5) status[r.uid - 1] = names[r.status];
   return status;
 }
+
+// Poses are [x y z qx qy qz qw]; compose(a, b) is a·b, angle(qa, qb) the rotation between two quaternions.
+const qmul = (a, b) => [a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1], a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+  a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3], a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]];
+const rotate = (q, v) => qmul(qmul(q, [...v, 0]), [-q[0], -q[1], -q[2], q[3]]).slice(0, 3);
+const compose = (a, b) => [...rotate(a.slice(3), b.slice(0, 3)).map((v, i) => v + a[i]), ...qmul(a.slice(3), b.slice(3))];
+// (atan2 of the relative rotation's parts: acos of the dot product loses half the digits near 1, and the
+// recorded quaternions are float32.)
+const angle = (qa, qb) => {
+  const r = qmul([-qa[0], -qa[1], -qa[2], qa[3]], qb);
+  return 2 * Math.atan2(Math.hypot(r[0], r[1], r[2]), Math.abs(r[3]));
+};
+const poseError = (drawn, want) => ({
+  m: Math.hypot(...drawn.position.map((v, i) => v - want[i])), rad: angle(drawn.quaternion, want.slice(3, 7)),
+});
 
 const runs = join(resultDir, 'runs');
 const recFile = readdirSync(runs).filter((f) => f.endsWith('.rec')).sort()[0];
@@ -96,7 +113,20 @@ try {
   check(JSON.stringify(bodies) === JSON.stringify(expected), `the scene holds the recorded bodies (${expected.join(', ')}); page: ${bodies.join(', ')}`);
 
   const n = rec.header.frame_count, nodes = rec.header.tree.nodes.length;
+  const moving = rec.header.bodies.filter((b) => `pose:${b.name}` in rec.offsets);
+  const links = rec.header.bodies.filter((b) => b.name.startsWith('link:'));
+  if (links.length) {
+    const counts = await evaluate('window.viewer.meshCounts()');
+    const drawn = links.every((b) => counts[b.name] === b.parts.length);
+    check(drawn && links.some((b) => b.parts.length > 0),
+      `each of the arm's ${links.length} links is drawn by one mesh per collision primitive (${links.map((b) => counts[b.name]).join(' ')})`);
+  }
+  for (const b of rec.header.bodies.filter((b) => b.pose)) {
+    const e = poseError(await evaluate(`window.viewer.bodyPose(${JSON.stringify(b.name)})`), b.pose);
+    check(e.m <= 1e-6 && e.rad <= 1e-6, `${b.name} never moves: drawn at the header's pose (${(e.m * 1e3).toFixed(4)} mm, ${(e.rad * 1e3).toFixed(4)} mrad)`);
+  }
   let moved = 0;
+  const worst = { m: 0, rad: 0, body: '' };
   for (const k of [0, Math.floor(n / 3), Math.floor(n / 2), Math.floor((2 * n) / 3), n - 1]) {
     const t = rec.frames[k * rec.stride];
     await evaluate(`window.viewer.seek(${t})`);
@@ -105,10 +135,20 @@ try {
     const err = Math.hypot(...pose.position.map((v, i) => v - want[i]));
     check(err <= 1e-4, `t = ${t.toFixed(3)} s (frame ${k}): peg at the recorded pose, error ${(err * 1e3).toFixed(4)} mm`);
     if (Math.hypot(...want.map((v, i) => v - rec.at(0, 'pose:tool', 3)[i])) > 1e-3) ++moved;
+    // Every moving body, and each mesh of a compound at its primitive's origin in the body.
+    for (const b of moving) {
+      const recorded = rec.at(k, `pose:${b.name}`, 7);
+      const targets = b.shape === 'compound' ? b.parts.map((p, i) => [i, compose(recorded, p.origin)]) : [[undefined, recorded]];
+      for (const [i, wantPose] of targets) {
+        const e = poseError(await evaluate(`window.viewer.${i === undefined ? 'bodyPose' : 'meshPose'}(${JSON.stringify(b.name)}${i === undefined ? '' : ', ' + i})`), wantPose);
+        if (e.m > worst.m || e.rad > worst.rad) Object.assign(worst, { m: Math.max(worst.m, e.m), rad: Math.max(worst.rad, e.rad), body: b.name });
+      }
+    }
     const shown = await evaluate('window.viewer.treeStatuses()');
     const fromLog = btlogStatuses(btlog, nodes, t);
     check(JSON.stringify(shown) === JSON.stringify(fromLog), `t = ${t.toFixed(3)} s: the tree panel shows the .btlog statuses [${fromLog.join(' ')}]`);
   }
+  check(worst.m <= 1e-4 && worst.rad <= 1e-4, `all ${moving.length} moving bodies${links.length ? ' (each link primitive at its origin)' : ''} drawn at the recorded pose in those frames: worst ${(worst.m * 1e3).toFixed(4)} mm, ${(worst.rad * 1e3).toFixed(4)} mrad${worst.body ? ' (' + worst.body + ')' : ''}`);
   check(moved >= 2, 'the peg moves during the trial (the pose check is not trivial)');
   // Around tick times where the tree changes: 0.5 ms before and after, the panel follows the .btlog.
   const ticks = [...new Set(btlog.map((r) => r.t_us))];

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The ctest "viewer: ...": a short recorded peg-ring run (2 seeds x 10 insertions, every trial recorded),
-# its `harness view` page, and browser_test.mjs on that page in Debian's headless Chromium.
+# The ctests "viewer: ...": a short recorded peg-ring run, its `harness view` page, and browser_test.mjs on
+# that page in Debian's headless Chromium. MODE "flange" (default): 2 seeds x 10 insertions, every trial
+# recorded; "arm": the same experiment on the URDF arm worlds/robots/cobot6.json, 1 seed x 2 insertions.
 # Exit 77 (ctest: skipped, not passed) when there is no browser or no node.
-# Usage: run_browser_test.sh HARNESS SOURCE_DIR WORK_DIR
+# Usage: run_browser_test.sh HARNESS SOURCE_DIR WORK_DIR [MODE]
 set -euo pipefail
-harness=$1 source=$2 work=$3
+harness=$1 source=$2 work=$3 mode=${4:-flange}
 chromium=$(command -v chromium || command -v chromium-browser || true)
 if [[ -z "$chromium" ]]; then
   echo "SKIP: no chromium on PATH, the replay page was not tested (scripts/install-deps installs Debian's chromium)"
@@ -14,9 +15,14 @@ if ! command -v node >/dev/null; then
   echo "SKIP: no node on PATH (scripts/install-deps installs it)"
   exit 77
 fi
+case $mode in
+  flange) run=(--seeds 1..2 --jobs 2 --set trials.insertions=10 --set 'table.checkpoints=[0,5]' --set table.window=5) ;;
+  arm) run=(--set world.robot=robots/cobot6.json --seeds 1..1 --set trials.insertions=2 --set 'table.checkpoints=[0,1]'
+            --set table.window=1) ;;
+  *) echo "run_browser_test.sh: unknown mode '$mode' (flange, arm)" >&2; exit 2 ;;
+esac
 rm -rf "$work"
 mkdir -p "$work"
-"$harness" run "$source/experiments/peg_ring.json" --out "$work/result" --seeds 1..2 --jobs 2 --quiet \
-  --set trials.insertions=10 --set 'table.checkpoints=[0,5]' --set table.window=5 --record all >/dev/null
+"$harness" run "$source/experiments/peg_ring.json" --out "$work/result" --quiet "${run[@]}" --record all >/dev/null
 "$harness" view "$work/result" --out "$work/page.html"
 exec node "$source/tests/viewer/browser_test.mjs" "$chromium" "$work/page.html" "$work/result" "$work/screenshot.png"

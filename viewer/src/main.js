@@ -139,7 +139,15 @@ function installHook(viewer) {
     play: () => { if (!viewer.playing) viewer.toggle(); },
     pause: () => { if (viewer.playing) viewer.toggle(); },
     bodies: () => viewer.scene.bodies.children.map((m) => m.name),
+    /// How many meshes draw each body (an arm link: one per collision primitive).
+    meshCounts: () => Object.fromEntries(viewer.scene.bodies.children.map((m) => {
+      let n = 0;
+      m.traverse((o) => { if (o.isMesh) ++n; });
+      return [m.name, n];
+    })),
     bodyPose: (name) => viewer.scene.pose(name),
+    /// World pose of the i-th mesh drawing a body (an arm link's i-th collision primitive).
+    meshPose: (name, i) => viewer.scene.pose(name, i),
     treeStatuses: () => viewer.tree.displayed(),
     statusNames: STATUS,
     webgl: () => !!viewer.scene.renderer.getContext(),

@@ -5,7 +5,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { channel } from './recording.js';
 
 const MATERIALS = {
-  table: 0xc8b89a, ring: 0x8a9bb0, flange: 0x555a60, tool: 0xd08a3c, part: 0x4f9d69,
+  table: 0xc8b89a, ring: 0x8a9bb0, flange: 0x555a60, tool: 0xd08a3c, part: 0x4f9d69, link: 0x9aa3ad,
 };
 const MAX_CONTACTS = 32;
 const FORCE_M_PER_N = 0.004, TORQUE_M_PER_NM = 0.2;
@@ -24,11 +24,31 @@ function ringGeometry(b) {
 function bodyGeometry(b) {
   switch (b.shape) {
     case 'box': return new THREE.BoxGeometry(...b.size_m);
+    // three's cylinders and capsules lie along y; ours along z.
     case 'cylinder': return new THREE.CylinderGeometry(b.diameter_m / 2, b.diameter_m / 2, b.length_m, 48).rotateX(Math.PI / 2);
+    case 'capsule': return new THREE.CapsuleGeometry(b.diameter_m / 2, b.length_m, 8, 24).rotateX(Math.PI / 2);
     case 'sphere': return new THREE.SphereGeometry(b.diameter_m / 2, 32, 16);
     case 'ring': return ringGeometry(b);
     default: throw new Error('unknown shape ' + b.shape);
   }
+}
+
+/// A body's object: one mesh, or for a compound (an arm link) a group of meshes at their origins.
+function bodyObject(b, material) {
+  if (b.shape !== 'compound') return new THREE.Mesh(bodyGeometry(b), material);
+  const group = new THREE.Group();
+  for (const part of b.parts) {
+    const mesh = new THREE.Mesh(bodyGeometry(part), material);
+    setPose(mesh, part.origin);
+    group.add(mesh);
+  }
+  return group;
+}
+
+function kindOf(name) {
+  if (name.startsWith('part')) return 'part';
+  if (name.startsWith('link:')) return 'link';
+  return name;
 }
 
 function setPose(object, p) {
@@ -94,25 +114,33 @@ export class SceneView {
   load(rec) {
     this.rec = rec;
     for (const child of [...this.bodies.children]) {
-      child.geometry.dispose();
+      child.traverse((o) => o.geometry?.dispose());
       this.bodies.remove(child);
     }
     this.meshes = {};
-    this.flangeHalfHeight = 0.5 * (rec.header.bodies.find((b) => b.name === 'flange')?.size_m[2] ?? 0);
+    this.sensor = rec.header.sensor_frame;
     for (const b of rec.header.bodies) {
-      const kind = b.name.startsWith('part') ? 'part' : b.name;
       // Lambert shading: a software renderer (Chromium's SwiftShader, no GPU) keeps up with it.
-      const mesh = new THREE.Mesh(bodyGeometry(b), new THREE.MeshLambertMaterial({ color: MATERIALS[kind] ?? 0x999999 }));
-      mesh.name = b.name;
-      if (b.pose) setPose(mesh, b.pose);
-      this.bodies.add(mesh);
-      this.meshes[b.name] = mesh;
+      const object = bodyObject(b, new THREE.MeshLambertMaterial({ color: MATERIALS[kindOf(b.name)] ?? 0x999999 }));
+      object.name = b.name;
+      if (b.pose) setPose(object, b.pose);
+      this.bodies.add(object);
+      this.meshes[b.name] = object;
     }
-    // Look at the ring (or the table's centre) from the front, above.
+    // Look at the ring (or the table's centre) from the front, above; with an arm, from far enough back to
+    // hold the arm too (its link origins at the first frame).
     const ring = rec.header.bodies.find((b) => b.shape === 'ring');
-    const k0 = 0;
-    const target = ring ? new THREE.Vector3(...channel(rec, k0, 'pose:ring', 3)) : new THREE.Vector3(...rec.header.bodies[0].pose.slice(0, 3));
-    this.camera.position.set(target.x + 0.16, target.y - 0.30, target.z + 0.20);
+    const target = ring ? new THREE.Vector3(...channel(rec, 0, 'pose:ring', 3)) : new THREE.Vector3(...rec.header.bodies[0].pose.slice(0, 3));
+    const view = new THREE.Vector3(0.16, -0.30, 0.20);
+    const links = rec.header.bodies.filter((b) => b.name.startsWith('link:'));
+    if (links.length) {
+      const box = new THREE.Box3().expandByPoint(target);
+      for (const b of links) box.expandByPoint(new THREE.Vector3(...(b.pose ?? channel(rec, 0, 'pose:' + b.name, 3))));
+      const sphere = box.getBoundingSphere(new THREE.Sphere());
+      target.copy(sphere.center);
+      view.setLength((1.2 * sphere.radius) / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)));
+    }
+    this.camera.position.copy(target).add(view);
     this.controls.target.copy(target);
     this.controls.update();
   }
@@ -123,10 +151,11 @@ export class SceneView {
       const key = 'pose:' + name;
       if (key in rec.offsets) setPose(this.meshes[name], channel(rec, k, key, 7));
     }
-    // The sensor frame is the flange's mount face, half the flange's height below its centre.
-    const body = channel(rec, k, 'pose:flange', 7);
+    // The sensor frame: a body's axes at an offset in that body (the free flange's mount face, or the arm's
+    // flange link).
+    const body = channel(rec, k, 'pose:' + this.sensor.body, 7);
     const q = new THREE.Quaternion(body[3], body[4], body[5], body[6]);
-    const mount = new THREE.Vector3(0, 0, -this.flangeHalfHeight).applyQuaternion(q);
+    const mount = new THREE.Vector3(...this.sensor.offset_m).applyQuaternion(q);
     const flange = [body[0] + mount.x, body[1] + mount.y, body[2] + mount.z];
     const w = channel(rec, k, 'wrench_measured', 6);
     this.arrow(this.force, flange, new THREE.Vector3(w[0], w[1], w[2]).applyQuaternion(q), FORCE_M_PER_N);
@@ -157,10 +186,15 @@ export class SceneView {
     this.renderer.render(this.scene, this.camera);
   }
 
-  /// World pose of a body's mesh, as drawn.
-  pose(name) {
-    const m = this.meshes[name];
-    m.updateMatrixWorld();
+  /// World pose of a body's object as drawn, or of its i-th mesh.
+  pose(name, i) {
+    let m = this.meshes[name];
+    if (i !== undefined) {
+      const meshes = [];
+      m.traverse((o) => { if (o.isMesh) meshes.push(o); });
+      m = meshes[i];
+    }
+    this.scene.updateMatrixWorld(true);
     const p = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3();
     m.matrixWorld.decompose(p, q, s);
     return { position: p.toArray(), quaternion: q.toArray() };

@@ -1,38 +1,74 @@
-// What a recorder or viewer reads of a live world: body poses and the contact forces of the last step.
+// What a recorder or viewer reads of a live world: body poses, arm link shapes and the contact forces of
+// the last step.
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <stdexcept>
+
 #include "bullet_convert.hpp"
+#include "robot/arm.hpp"
 #include "world_impl.hpp"
 
 namespace sim {
 
 using detail::toEigen;
 
+namespace {
+
+const std::string kLinkPrefix = "link:";
+
+}  // namespace
+
 std::vector<std::string> World::bodyNames() const {
   const Impl& s = *impl_;
   std::vector<std::string> names{"table"};
+  if (s.arm) names.push_back(kLinkPrefix + s.arm->chain().base.name);
   if (s.ring) names.emplace_back("ring");
-  names.emplace_back("flange");
+  if (s.flange) names.emplace_back("flange");
   names.emplace_back("tool");
   for (std::size_t i = 0; i < s.parts.size(); ++i) names.push_back("part" + std::to_string(i));
+  if (s.arm)
+    for (const auto& link : s.arm->chain().links) names.push_back(kLinkPrefix + link.name);
   return names;
 }
 
+std::size_t World::staticBodyCount() const { return impl_->arm ? 2 : 1; }
+
 void World::bodyPoses(std::vector<Eigen::Isometry3d>& out) const {
   const Impl& s = *impl_;
-  out.resize(3 + (s.ring ? 1 : 0) + s.parts.size());
+  const int links = s.arm ? static_cast<int>(s.arm->chain().links.size()) : 0;
+  out.resize(2 + (s.arm ? 1 : 0) + (s.ring ? 1 : 0) + (s.flange ? 1 : 0) + s.parts.size() +
+             static_cast<std::size_t>(links));
   std::size_t i = 0;
   out[i++] = toEigen(s.table->getWorldTransform());
+  if (s.arm) out[i++] = s.arm->linkPose(-1);
   if (s.ring) out[i++] = toEigen(s.ring->getWorldTransform() * s.ring_to_body.inverse());
-  out[i++] = toEigen(s.flange->getWorldTransform());
+  if (s.flange) out[i++] = toEigen(s.flange->getWorldTransform());
   out[i++] = toEigen(s.tool->getWorldTransform());
   for (const btRigidBody* part : s.parts) out[i++] = toEigen(part->getWorldTransform());
+  for (int l = 0; l < links; ++l) out[i++] = s.arm->linkPose(l);
+}
+
+std::vector<ShapePrimitive> World::linkShapes(const std::string& name) const {
+  const Impl& s = *impl_;
+  if (s.arm && name.rfind(kLinkPrefix, 0) == 0) {
+    const std::string link = name.substr(kLinkPrefix.size());
+    const detail::UrdfChain& chain = s.arm->chain();
+    if (chain.base.name == link) return chain.base.collisions;
+    for (const auto& l : chain.links)
+      if (l.name == link) return l.collisions;
+  }
+  throw std::invalid_argument("World::linkShapes: '" + name + "' is not an arm link of this world");
 }
 
 void World::appendContactForces(std::vector<ContactForce>& out) const {
   const Impl& s = *impl_;
   const double dt = s.spec.dt_s;
+  const auto moving = [&s](const btCollisionObject* o) {
+    return o == s.tool || o->getInternalType() == btCollisionObject::CO_FEATHERSTONE_LINK;
+  };
   for (int m = 0; m < s.dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = s.dispatcher->getManifoldByIndexInternal(m);
-    if (manifold->getBody0() != s.tool && manifold->getBody1() != s.tool) continue;
+    if (!moving(manifold->getBody0()) && !moving(manifold->getBody1())) continue;
     for (int i = 0; i < manifold->getNumContacts(); ++i) {
       const btManifoldPoint& point = manifold->getContactPoint(i);
       if (point.getAppliedImpulse() <= 0) continue;

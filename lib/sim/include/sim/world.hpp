@@ -11,6 +11,7 @@
 
 #include "sim/depth_image.hpp"
 #include "sim/physics_error.hpp"
+#include "sim/shape_primitive.hpp"
 #include "sim/world_spec.hpp"
 
 namespace sim {
@@ -107,14 +108,22 @@ class World {
   /// Robot worlds: puts the arm at rest at `q` (tool with it) and makes that flange pose the set point.
   /// Throws std::invalid_argument without an arm or for a wrong size.
   void resetJointPositions(const Eigen::VectorXd& q);
-  /// The bodies a viewer draws, in the order bodyPoses() reports them: "table", "ring" (when the world has
-  /// one), "flange", "tool", then "part0", "part1"... (tabletop worlds).
+  /// The bodies a viewer draws, in the order bodyPoses() reports them: first the ones that never move,
+  /// "table" and in robot worlds the arm's base "link:<base link>" (staticBodyCount() of them), then
+  /// "ring" (when the world has one), "flange" (free-flange worlds), "tool", "part0", "part1"... (tabletop
+  /// worlds) and the arm's other links "link:<URDF link>" in chain order, flange link last.
   std::vector<std::string> bodyNames() const;
+  std::size_t staticBodyCount() const;
   /// Each body's pose, world frame, into `out` (resized once, then allocation-free): the centre of its box
-  /// or cylinder (axis z) shape; the ring's is its true pose (the hole's top-face centre, as GroundTruth).
+  /// or cylinder (axis z) shape; the ring's is its true pose (the hole's top-face centre, as GroundTruth);
+  /// an arm link's is its URDF link frame.
   void bodyPoses(std::vector<Eigen::Isometry3d>& out) const;
-  /// The tool's contact points with a positive normal impulse in the last step, appended to `out` (the
-  /// ring's and parts' resting contacts with the table are left out: they carry their weight, nothing more).
+  /// Robot worlds: the collision primitives of the "link:" body `name` (link frame); empty for a link
+  /// without collision geometry. Throws std::invalid_argument for a name that is not an arm link.
+  std::vector<ShapePrimitive> linkShapes(const std::string& name) const;
+  /// The tool's and the arm links' contact points with a positive normal impulse in the last step,
+  /// appended to `out` (the ring's and parts' resting contacts with the table are left out: they carry
+  /// their weight, nothing more).
   void appendContactForces(std::vector<ContactForce>& out) const;
 
  private:

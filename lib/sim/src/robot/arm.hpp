@@ -35,6 +35,8 @@ class Arm {
   void afterStep();
 
   Eigen::Isometry3d flangePose() const { return multibody_.flangePose(); }
+  /// Frame of chain().links[link] (-1: chain().base), world.
+  Eigen::Isometry3d linkPose(int link) const { return multibody_.linkPose(link); }
   Eigen::Matrix<double, 6, 1> flangeTwist() const { return controller_->flangeTwist(q_, qd_); }
   Wrench toolWrenchOnFlange() const { return multibody_.toolWrenchOnFlange(dt_s_); }
   const Eigen::VectorXd& jointPositions() const { return q_; }

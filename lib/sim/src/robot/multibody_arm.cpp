@@ -222,8 +222,11 @@ void MultibodyArm::limitVelocities() {
   }
 }
 
-Eigen::Isometry3d MultibodyArm::flangePose() const {
-  return toEigen(body_->getLink(flange_link_).m_cachedWorldTransform * linkFrameInBody(flange_link_));
+Eigen::Isometry3d MultibodyArm::flangePose() const { return linkPose(flange_link_); }
+
+Eigen::Isometry3d MultibodyArm::linkPose(int link) const {
+  if (link < 0) return toEigen(body_->getBaseWorldTransform() * linkFrameInBody(-1));
+  return toEigen(body_->getLink(link).m_cachedWorldTransform * linkFrameInBody(link));
 }
 
 Wrench MultibodyArm::toolWrenchOnFlange(double dt_s) const {

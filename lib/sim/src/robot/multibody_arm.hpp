@@ -66,18 +66,21 @@ class MultibodyArm {
   void updateKinematics();
   /// The flange link frame, world (valid after updateKinematics or setState).
   Eigen::Isometry3d flangePose() const;
+  /// Link `link`'s frame, world (-1: the base; valid like flangePose).
+  Eigen::Isometry3d linkPose(int link) const;
   /// The wrench the tool exerted on the flange over the last step of length dt_s: world axes,
   /// torque about the flange origin.
   Wrench toolWrenchOnFlange(double dt_s) const;
 
  private:
-  btTransform linkFrameInBody(int link) const { return body_from_link_[static_cast<std::size_t>(link) + 1].inverse(); }
+  /// The link frame in its multibody body frame (COM, principal axes); -1: the base.
+  btTransform linkFrameInBody(int link) const { return body_from_link_[static_cast<std::size_t>(link) + 1]; }
 
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints_;
   std::unique_ptr<btMultiBodyFixedConstraint> tool_joint_;
-  std::vector<btTransform> body_from_link_;  ///< per link, base first: link frame -> body (COM, principal) frame
+  std::vector<btTransform> body_from_link_;  ///< per link, base first: maps link-frame coordinates to body (COM, principal) coordinates
   std::vector<int> moving_;                  ///< multibody link index of each DoF
   std::vector<double> damping_, max_velocity_;
   int flange_link_ = 0;

@@ -6,19 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "sim/shape_primitive.hpp"
+
 namespace sim::detail {
 
 enum class JointType { fixed, revolute, continuous, prismatic };
 
-/// One collision primitive of a link, in the link frame (`origin`). Cylinders and capsules lie along z.
-struct CollisionPrimitive {
-  enum class Kind { box, cylinder, sphere, capsule };
-  Kind kind = Kind::box;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();
-  double radius_m = 0;
-  double length_m = 0;  ///< cylinder: full length; capsule: length of the cylindrical part
-};
+/// One collision primitive of a link, in the link frame (`origin`).
+using CollisionPrimitive = ShapePrimitive;
 
 /// A link with the joint that connects it to the previous link of the chain (the base has none).
 struct ChainLink {

@@ -13,13 +13,15 @@ void putPose(float* out, const Eigen::Isometry3d& pose) {
 
 }  // namespace
 
-std::vector<RecordChannel> PegRingContext::recordChannels(const std::vector<std::string>& body_names) {
-  // The table never moves: its pose is in the header. Every other body's pose is x y z qx qy qz qw.
+std::vector<RecordChannel> PegRingContext::recordChannels(const sim::World& world) {
+  // Bodies that never move (the table, an arm's base) are posed in the header. Every other body's pose is
+  // x y z qx qy qz qw.
   std::vector<RecordChannel> channels;
-  for (const auto& name : body_names)
-    if (name != "table") channels.push_back({"pose:" + name, 7});
-  // The actual flange is "pose:flange" (the body's centre; the mount face, the sensor frame, is half its
-  // height below along its −z): not stored twice, so that a 20-attempt insertion stays under 200 kB.
+  const std::vector<std::string> names = world.bodyNames();
+  for (std::size_t i = world.staticBodyCount(); i < names.size(); ++i) channels.push_back({"pose:" + names[i], 7});
+  // The actual flange is "pose:flange" (free flange: the body's centre; the mount face, the sensor frame, is
+  // half its height below along its −z) or the arm's flange link: not stored twice, so that a 20-attempt
+  // insertion stays under 200 kB.
   channels.push_back({"flange_commanded", 7});  ///< the impedance set point (mount face)
   channels.push_back({"wrench_true", 6});       ///< noise-free, unfiltered, tared (sensor frame)
   channels.push_back({"wrench_measured", 6});   ///< what the robot reads (noise, filter, drift)
@@ -32,7 +34,7 @@ void PegRingContext::recordFrame() {
   float* f = recorder_->addFrame(now());
   world_->bodyPoses(body_poses_);
   float* out = f + 2;
-  for (std::size_t i = 1; i < body_poses_.size(); ++i, out += 7) putPose(out, body_poses_[i]);  // [0] is the table
+  for (std::size_t i = world_->staticBodyCount(); i < body_poses_.size(); ++i, out += 7) putPose(out, body_poses_[i]);
   putPose(out, world_->commandedFlangePose());
   out += 7;
   const Wrench truth = world_->trueSensorWrench();

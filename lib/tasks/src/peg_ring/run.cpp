@@ -78,6 +78,7 @@ common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, c
           {"policy", run.policy},
           {"insertion", rec.insertion},
           {"bodies", sceneJson(world)},
+          {"sensor_frame", sensorFrameJson(world)},
           {"thresholds", {{"contact_threshold_n", spec.sensing.contact_threshold_n},
                           {"success_threshold_n", spec.sensing.success_threshold_n},
                           {"torque_length_m", spec.sensing.torque_length_m}}},
@@ -172,7 +173,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   std::unique_ptr<TrialRecorder> recorder;
   if (recording && !recording->selection.off())
     recorder = std::make_unique<TrialRecorder>(
-        recording->rate_hz, PegRingContext::recordChannels(sim::World(world_spec, cal_seed).bodyNames()));
+        recording->rate_hz, PegRingContext::recordChannels(sim::World(world_spec, cal_seed)));
 
   RunTotals totals{header.calibration_steps, header.calibration_sim_time_s};
   const int budget = spec.trials.max_attempts;

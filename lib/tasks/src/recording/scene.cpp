@@ -7,8 +7,29 @@ namespace {
 
 common::Json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+common::Json pose(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {p.translation().x(), p.translation().y(), p.translation().z(), q.x(), q.y(), q.z(), q.w()};
+}
+
 common::Json box(const std::string& name, const Eigen::Vector3d& size_m) {
   return {{"name", name}, {"shape", "box"}, {"size_m", vec(size_m)}};
+}
+
+common::Json primitive(const sim::ShapePrimitive& p) {
+  common::Json j;
+  switch (p.kind) {
+    case sim::ShapePrimitive::Kind::box: j = {{"shape", "box"}, {"size_m", vec(p.box_size_m)}}; break;
+    case sim::ShapePrimitive::Kind::cylinder:
+      j = {{"shape", "cylinder"}, {"diameter_m", 2 * p.radius_m}, {"length_m", p.length_m}};
+      break;
+    case sim::ShapePrimitive::Kind::sphere: j = {{"shape", "sphere"}, {"diameter_m", 2 * p.radius_m}}; break;
+    case sim::ShapePrimitive::Kind::capsule:
+      j = {{"shape", "capsule"}, {"diameter_m", 2 * p.radius_m}, {"length_m", p.length_m}};
+      break;
+  }
+  j["origin"] = pose(p.origin);
+  return j;
 }
 
 }  // namespace
@@ -17,34 +38,47 @@ common::Json sceneJson(const sim::World& world) {
   const sim::WorldSpec& spec = world.spec();
   std::vector<Eigen::Isometry3d> poses;
   world.bodyPoses(poses);
+  const std::vector<std::string> names = world.bodyNames();
   common::Json bodies = common::Json::array();
-  for (const std::string& name : world.bodyNames()) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    common::Json b;
     if (name == "table") {
-      common::Json b = box(name, spec.table.size_m);
-      const Eigen::Quaterniond q(poses[0].linear());
-      b["pose"] = {poses[0].translation().x(), poses[0].translation().y(), poses[0].translation().z(),
-                   q.x(), q.y(), q.z(), q.w()};
-      bodies.push_back(b);
+      b = box(name, spec.table.size_m);
+    } else if (name.rfind("link:", 0) == 0) {
+      common::Json parts = common::Json::array();
+      for (const sim::ShapePrimitive& p : world.linkShapes(name)) parts.push_back(primitive(p));
+      b = {{"name", name}, {"shape", "compound"}, {"parts", parts}};
     } else if (name == "ring") {
       const sim::RingSpec& r = *spec.ring;
       // The pose is the hole's top-face centre; the ring hangs below it.
-      bodies.push_back({{"name", name}, {"shape", "ring"}, {"inner_diameter_m", r.inner_diameter_m},
-                        {"outer_diameter_m", r.outer_diameter_m}, {"height_m", r.height_m}});
+      b = {{"name", name}, {"shape", "ring"}, {"inner_diameter_m", r.inner_diameter_m},
+           {"outer_diameter_m", r.outer_diameter_m}, {"height_m", r.height_m}};
     } else if (name == "flange") {
-      bodies.push_back(box(name, spec.flange.size_m));
+      b = box(name, spec.flange.size_m);
     } else if (name == "tool") {
       const sim::ToolSpec& t = spec.tool;
       if (t.type == sim::ToolType::peg)
-        bodies.push_back({{"name", name}, {"shape", "cylinder"}, {"diameter_m", t.diameter_m}, {"length_m", t.length_m}});
+        b = {{"name", name}, {"shape", "cylinder"}, {"diameter_m", t.diameter_m}, {"length_m", t.length_m}};
       else if (t.type == sim::ToolType::sphere)
-        bodies.push_back({{"name", name}, {"shape", "sphere"}, {"diameter_m", t.diameter_m}});
+        b = {{"name", name}, {"shape", "sphere"}, {"diameter_m", t.diameter_m}};
       else
-        bodies.push_back(box(name, t.size_m));
+        b = box(name, t.size_m);
     } else {
-      bodies.push_back(box(name, spec.parts->size_m));
+      b = box(name, spec.parts->size_m);
     }
+    if (i < world.staticBodyCount()) b["pose"] = pose(poses[i]);
+    bodies.push_back(b);
   }
   return bodies;
+}
+
+common::Json sensorFrameJson(const sim::World& world) {
+  const std::vector<std::string> names = world.bodyNames();
+  // Free flange: the mount face, half the flange body's height below its centre. Arm: the flange link's
+  // frame, the last link of the chain.
+  if (world.spec().robot) return {{"body", names.back()}, {"offset_m", {0.0, 0.0, 0.0}}};
+  return {{"body", "flange"}, {"offset_m", {0.0, 0.0, -0.5 * world.spec().flange.size_m.z()}}};
 }
 
 }  // namespace tasks

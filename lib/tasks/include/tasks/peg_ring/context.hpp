@@ -47,7 +47,7 @@ class PegRingContext {
   /// Frames of the trial go to `recorder` (nullptr: off) at its rate, from the trial clock (recording.cpp).
   void setRecorder(TrialRecorder* recorder) { recorder_ = recorder; }
   /// The channels recordFrame() fills, for a recorder of this world's bodies.
-  static std::vector<RecordChannel> recordChannels(const std::vector<std::string>& body_names);
+  static std::vector<RecordChannel> recordChannels(const sim::World& world);
 
   // --- motions (all of the peg tip, world frame) ---
   double ringTopZ() const { return ring_top_z_m_; }
