@@ -102,6 +102,7 @@ void writeView(const std::string& dir, const std::string& trial_id, const std::s
     tasks::decodeTrialRecording(bytes, t.path);  // every frame checked against the header before it is shown
     const Json& trial = t.header.at("trial");
     data["trials"].push_back({{"id", t.id},
+                              {"task", t.header.value("task", "")},
                               {"policy", t.header.value("policy", "")},
                               {"attempts", trial.at("attempts")},
                               {"success", trial.at("success")},

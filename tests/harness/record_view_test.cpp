@@ -2,6 +2,8 @@
 // result, the selections pick the trials they name, the recording holds the trial at 100 Hz, its .btlog
 // matches its tick trace, and bad input is one line with exit code 2.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "bt/btlog.hpp"
@@ -138,4 +140,54 @@ TEST_CASE("bad --record and view input is one line with exit code 2") {
   const auto unknown = runHarness("view '" + dir.file("res") + "' --trial 1:0 --out '" + dir.file("x.html") + "'");
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.output, Catch::Contains("no recorded trial '1:0'"));
+}
+
+TEST_CASE("recording a wiping run changes none of its files and records the run whole at 100 Hz") {
+  test_support::TempDir dir;
+  // The nominal experiment cut at 6 s of simulation: the approach, the first stroke's press and its drive.
+  const auto wipe = [&](const std::string& out, const std::string& record) {
+    return runHarness("run '" + std::string(SKILL_SOURCE_DIR) + "/experiments/wiping/nominal.json' --out '" + out +
+                      "' --seeds 1..1 --quiet --set max_sim_time_s=6" + (record.empty() ? "" : " --record " + record));
+  };
+  const std::string plain = dir.file("plain"), recorded = dir.file("recorded");
+  REQUIRE(wipe(plain, "").exit_code == 0);
+  REQUIRE(wipe(recorded, "first:1").exit_code == 0);
+  CHECK(test_support::readAll(plain + "/summary.json") == test_support::readAll(recorded + "/summary.json"));
+  for (const char* file : {"wiping_nominal-seed1.jsonl", "wiping_nominal-seed1-path.csv", "wiping_nominal-seed1-parts.csv"})
+    CHECK(test_support::readAll(plain + "/runs/" + file) == test_support::readAll(recorded + "/runs/" + file));
+  CHECK(recordings(plain).empty());
+  REQUIRE(recordings(recorded) == std::vector<std::string>{"wiping_nominal-seed1.i000.btlog", "wiping_nominal-seed1.i000.rec"});
+
+  const auto rec = tasks::readTrialRecording(recorded + "/runs/wiping_nominal-seed1.i000.rec");
+  const auto& h = rec.header;
+  CHECK(h.at("task") == "wiping");
+  CHECK(h.at("run_id") == "wiping_nominal-seed1");
+  // Frame k at k / 100 s from the world's start (frame 0 before the first step) to the 6 s cut.
+  CHECK(rec.frame_count == 601);
+  for (std::size_t k = 0; k < rec.frame_count; ++k)
+    REQUIRE(rec.frames[k * rec.stride + rec.offset("t_s")] == Approx(0.01 * static_cast<double>(k)).margin(1e-5));
+  // Every part is a posed body; the pad presses (a contact force and a wrench) and moves along the stroke.
+  int parts = 0;
+  for (const auto& b : h.at("bodies"))
+    if (b.at("name").get<std::string>().rfind("part", 0) == 0) ++parts;
+  CHECK(parts == h.at("trial").at("parts").get<int>());
+  CHECK(parts > 0);
+  for (int i = 0; i < parts; ++i) CHECK_NOTHROW(rec.offset("pose:part" + std::to_string(i)));
+  const int tool = rec.offset("pose:tool"), wrench = rec.offset("wrench_measured");
+  const auto at = [&](std::size_t k, int channel) -> double { return rec.frames[k * rec.stride + static_cast<std::size_t>(channel)]; };
+  double travel = 0, press = 0;
+  for (std::size_t k = 0; k < rec.frame_count; ++k) {
+    travel = std::max(travel, std::hypot(at(k, tool) - at(0, tool), at(k, tool + 1) - at(0, tool + 1)));
+    press = std::max(press, std::hypot(at(k, wrench), at(k, wrench + 1), at(k, wrench + 2)));
+  }
+  CHECK(travel > 0.05);
+  CHECK(press > h.at("thresholds").at("contact_threshold_n").get<double>());
+  CHECK(!rec.contacts.empty());
+  const bt::BtLog btlog = bt::readBtLog(recorded + "/runs/wiping_nominal-seed1.i000.btlog");
+  CHECK(btlog.records.size() == h.at("tree").at("transitions").size());
+  CHECK(!btlog.records.empty());
+
+  const auto v = runHarness("view '" + recorded + "' --out '" + dir.file("page.html") + "'");
+  REQUIRE(v.exit_code == 0);
+  CHECK_THAT(v.output, Catch::Contains("1 recorded trial(s)"));
 }

@@ -16,36 +16,51 @@ export class ForceChart {
     this.container.textContent = '';
     const n = rec.header.frame_count;
     const t = Array.from(rec.times);
-    const fx = new Array(n), fy = new Array(n), fz = new Array(n), mag = new Array(n), dist = new Array(n);
-    const th = rec.header.thresholds;
-    const fd = rec.header.run_header.success_wrench;
-    const L = th.torque_length_m;
+    const fx = new Array(n), fy = new Array(n), fz = new Array(n), mag = new Array(n);
     for (let k = 0; k < n; ++k) {
       const w = channel(rec, k, 'wrench_measured', 6);
       fx[k] = w[0]; fy[k] = w[1]; fz[k] = w[2];
       mag[k] = Math.hypot(w[0], w[1], w[2]);
-      let s = 0;
-      for (let i = 0; i < 6; ++i) s += ((w[i] - fd[i]) / (i < 3 ? 1 : L)) ** 2;
-      dist[k] = Math.sqrt(s);
     }
-    const h1 = new Array(n).fill(th.contact_threshold_n), h2 = new Array(n).fill(th.success_threshold_n);
+    const th = rec.header.thresholds;
+    const line = (v) => new Array(n).fill(v);
+    const series = [
+      {},
+      { label: 'fx', stroke: '#9bb7d4', width: 1 },
+      { label: 'fy', stroke: '#c7a0d8', width: 1 },
+      { label: 'fz', stroke: '#1f77b4', width: 1 },
+      { label: '|f|', stroke: '#222', width: 1.5 },
+    ];
+    const data = [t, fx, fy, fz, mag];
+    if (rec.header.task === 'wiping') {
+      // The pad's force set point F_d and the contact threshold that ends an approach.
+      series.push({ label: 'F_d (set point)', stroke: '#ff7f0e', dash: [6, 4], width: 1 },
+        { label: 'contact threshold', stroke: '#222', dash: [6, 4], width: 1 });
+      data.push(line(th.contact_force_n), line(th.contact_threshold_n));
+    } else {
+      // The paper's two decisions: |f| against h1 (contact), the distance to f_d against h2 (success).
+      const fd = rec.header.run_header.success_wrench;
+      const L = th.torque_length_m;
+      const dist = new Array(n);
+      for (let k = 0; k < n; ++k) {
+        const w = channel(rec, k, 'wrench_measured', 6);
+        let s = 0;
+        for (let i = 0; i < 6; ++i) s += ((w[i] - fd[i]) / (i < 3 ? 1 : L)) ** 2;
+        dist[k] = Math.sqrt(s);
+      }
+      series.push({ label: '|f − f_d|', stroke: '#ff7f0e', width: 1.5 },
+        { label: 'h1 (contact)', stroke: '#222', dash: [6, 4], width: 1 },
+        { label: 'h2 (success)', stroke: '#ff7f0e', dash: [6, 4], width: 1 });
+      data.push(dist, line(th.contact_threshold_n), line(th.success_threshold_n));
+    }
     const opts = {
       width: width(this.container), height: 220,
       legend: { live: false },
       scales: { x: { time: false } },
       axes: [{ label: 'trial time (s)' }, { label: 'N' }],
-      series: [
-        {},
-        { label: 'fx', stroke: '#9bb7d4', width: 1 },
-        { label: 'fy', stroke: '#c7a0d8', width: 1 },
-        { label: 'fz', stroke: '#1f77b4', width: 1 },
-        { label: '|f|', stroke: '#222', width: 1.5 },
-        { label: '|f − f_d|', stroke: '#ff7f0e', width: 1.5 },
-        { label: 'h1 (contact)', stroke: '#222', dash: [6, 4], width: 1 },
-        { label: 'h2 (success)', stroke: '#ff7f0e', dash: [6, 4], width: 1 },
-      ],
+      series,
     };
-    this.plot = new uPlot(opts, [t, fx, fy, fz, mag, dist, h1, h2], this.container);
+    this.plot = new uPlot(opts, data, this.container);
     this.cursor = document.createElement('div');
     this.cursor.className = 'time-cursor';
     this.plot.over.appendChild(this.cursor);

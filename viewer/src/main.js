@@ -25,7 +25,8 @@ class Viewer {
     for (const trial of data.trials) {
       const o = document.createElement('option');
       o.value = trial.id;
-      o.textContent = `${trial.id} · ${trial.policy} · ${trial.attempts} attempt(s) · ${trial.success ? 'success' : 'failed'}`;
+      o.textContent = trial.task === 'wiping' ? `${trial.id} · ${trial.attempts} stroke(s) · ${trial.success ? 'clean' : 'not clean'}`
+        : `${trial.id} · ${trial.policy} · ${trial.attempts} attempt(s) · ${trial.success ? 'success' : 'failed'}`;
       picker.appendChild(o);
     }
     picker.addEventListener('change', () => this.loadTrial(picker.value));
@@ -40,9 +41,12 @@ class Viewer {
     $('play').addEventListener('click', () => this.toggle());
     $('slider').addEventListener('input', () => this.seek(Number($('slider').value) / 1000 * this.duration()));
     window.addEventListener('keydown', (e) => this.key(e));
-    if (data.summary) {
+    // The learning curve of a peg-ring result (summary kind "result"); a wiping result has none.
+    if (data.summary?.kind === 'result') {
       $('result-title').textContent = `${data.summary.experiment ?? ''}: learning curve of ${data.summary.groups?.length ?? 0} group(s)`;
       learningCurve($('curve'), data.summary);
+    } else {
+      $('result').hidden = true;
     }
     if (data.trials.length > 0) this.loadTrial(data.initial ?? data.trials[0].id);
     else $('trial-panel').textContent = 'This result has no recorded trial: run `harness run ... --record first:1`.';
@@ -59,9 +63,13 @@ class Viewer {
     $('trial').value = id;
     const h = this.rec.header;
     const a = h.trial;
-    $('trial-info').textContent = `${h.experiment} · group ${h.group} · seed ${h.seed} · insertion ${h.insertion} · policy ${h.policy} · ` +
-      `${a.attempts} attempt(s), ${a.success ? 'force says inserted' : 'not inserted within the budget'}` +
-      `${a.inserted ? ' (truth: inserted)' : ' (truth: not inserted)'} · ${h.frame_count} frames at ${h.rate_hz} Hz`;
+    const frames = `${h.frame_count} frames at ${h.rate_hz} Hz`;
+    $('trial-info').textContent = h.task === 'wiping'
+      ? `${h.experiment} · group ${h.group} · seed ${h.seed} · ${a.attempts} stroke(s) · ${a.parts_in_zone} of ${a.parts} parts in the end zone · ` +
+        `tree ${a.tree_status} · ${a.success ? 'clean' : 'not clean'} · ${frames}`
+      : `${h.experiment} · group ${h.group} · seed ${h.seed} · insertion ${h.insertion} · policy ${h.policy} · ` +
+        `${a.attempts} attempt(s), ${a.success ? 'force says inserted' : 'not inserted within the budget'}` +
+        `${a.inserted ? ' (truth: inserted)' : ' (truth: not inserted)'} · ${frames}`;
     this.scene.load(this.rec);
     this.tree.load(h.tree);
     this.force.load(this.rec);

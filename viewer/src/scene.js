@@ -127,19 +127,19 @@ export class SceneView {
       this.bodies.add(object);
       this.meshes[b.name] = object;
     }
-    // Look at the ring (or the table's centre) from the front, above; with an arm, from far enough back to
-    // hold the arm too (its link origins at the first frame).
+    // Look at the ring from the front, above; with an arm, from far enough back to hold the arm too (its link
+    // origins at the first frame); without a ring (a tabletop), at where the bodies start and the parts end.
     const ring = rec.header.bodies.find((b) => b.shape === 'ring');
-    const target = ring ? new THREE.Vector3(...channel(rec, 0, 'pose:ring', 3)) : new THREE.Vector3(...rec.header.bodies[0].pose.slice(0, 3));
     const view = new THREE.Vector3(0.16, -0.30, 0.20);
-    const links = rec.header.bodies.filter((b) => b.name.startsWith('link:'));
-    if (links.length) {
-      const box = new THREE.Box3().expandByPoint(target);
-      for (const b of links) box.expandByPoint(new THREE.Vector3(...(b.pose ?? channel(rec, 0, 'pose:' + b.name, 3))));
-      const sphere = box.getBoundingSphere(new THREE.Sphere());
-      target.copy(sphere.center);
-      view.setLength((1.2 * sphere.radius) / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)));
-    }
+    const box = new THREE.Box3();
+    const at = (b) => new THREE.Vector3(...(b.pose ?? channel(rec, 0, 'pose:' + b.name, 3)));
+    if (ring) box.expandByPoint(at(ring));
+    for (const b of rec.header.bodies)
+      if (b.name.startsWith('link:') || (!ring && b.name !== 'table')) box.expandByPoint(at(b));
+    for (const p of rec.header.trial?.parts_final_m ?? []) box.expandByPoint(new THREE.Vector3(...p));
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const target = sphere.center;
+    if (sphere.radius > 0) view.setLength((1.1 * sphere.radius) / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)));
     this.camera.position.copy(target).add(view);
     this.controls.target.copy(target);
     this.controls.update();
@@ -160,9 +160,8 @@ export class SceneView {
     const w = channel(rec, k, 'wrench_measured', 6);
     this.arrow(this.force, flange, new THREE.Vector3(w[0], w[1], w[2]).applyQuaternion(q), FORCE_M_PER_N);
     this.arrow(this.torque, flange, new THREE.Vector3(w[3], w[4], w[5]).applyQuaternion(q), TORQUE_M_PER_NM);
-    const sp = channel(rec, k, 'dmp_set_point', 3);
-    this.setPoint.position.set(sp[0], sp[1], sp[2]);
-    this.setPoint.visible = channel(rec, k, 'skill', 1)[0] > 0;
+    this.setPoint.visible = 'dmp_set_point' in rec.offsets && channel(rec, k, 'skill', 1)[0] > 0;
+    if (this.setPoint.visible) this.setPoint.position.set(...channel(rec, k, 'dmp_set_point', 3));
     const c0 = rec.contactStart[k], c1 = rec.contactStart[k + 1];
     for (let i = 0; i < MAX_CONTACTS; ++i) {
       const a = this.contacts[i];

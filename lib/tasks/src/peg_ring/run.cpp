@@ -12,6 +12,7 @@
 #include "tasks/peg_ring/nodes.hpp"
 #include "tasks/peg_ring/record_json.hpp"
 #include "tasks/recording/scene.hpp"
+#include "tasks/recording/trial_files.hpp"
 
 namespace tasks::peg_ring {
 namespace {
@@ -53,23 +54,9 @@ Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec,
   return ctx.decisionWrench();
 }
 
-common::Json treeJson(const bt::Tree& tree) {
-  common::Json nodes = common::Json::array();
-  std::vector<int> parent(tree.nodes().size(), -1);
-  for (const bt::Node* n : tree.nodes())
-    for (const bt::Node* c : n->children()) parent[static_cast<std::size_t>(c->uid())] = n->uid();
-  for (const bt::Node* n : tree.nodes())
-    nodes.push_back({{"uid", n->uid()}, {"parent", parent[static_cast<std::size_t>(n->uid())]}, {"name", n->name()},
-                     {"id", n->registrationId()}, {"category", bt::toString(n->category())}});
-  return nodes;
-}
-
 // The header of a recorded trial: the scene, the run's setup, the trial's record and its tick trace.
 common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, const sim::World& world,
                              const bt::Tree& tree, const bt::TickTrace& trace, const TrialRecord& rec) {
-  common::Json transitions = common::Json::array();
-  for (const bt::Transition& t : trace.transitions())
-    transitions.push_back({t.t_s, t.uid, static_cast<int>(t.to)});
   return {{"task", "peg_ring"},
           {"experiment", run.experiment},
           {"group", run.group},
@@ -84,7 +71,7 @@ common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, c
                           {"torque_length_m", spec.sensing.torque_length_m}}},
           {"run_header", toJson(run)},
           {"trial", toJson(rec)},
-          {"tree", {{"main_tree_id", tree.mainTreeId()}, {"nodes", treeJson(tree)}, {"transitions", transitions}}}};
+          {"tree", treeRecordingJson(tree, trace)}};
 }
 
 Eigen::Vector2d trueCentre(sim::World& world) { return world.groundTruth().ring_pose.translation().head<2>(); }

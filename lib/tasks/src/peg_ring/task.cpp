@@ -1,10 +1,6 @@
 #include "tasks/peg_ring/task.hpp"
 
-#include <cstdio>
-#include <filesystem>
-
 #include "bt/factory.hpp"
-#include "common/atomic_file.hpp"
 #include "dmp/skill_file.hpp"
 #include "sim/world_spec.hpp"
 #include "tasks/node_registry.hpp"
@@ -12,6 +8,7 @@
 #include "tasks/peg_ring/report.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/summary.hpp"
+#include "tasks/recording/trial_files.hpp"
 
 namespace tasks::peg_ring {
 namespace {
@@ -46,11 +43,7 @@ class PegRingTask final : public Task {
     RunRecording recording;
     recording.selection = req.record;
     recording.on_recording = [&](const TrialRecord& t, const std::string& rec, const std::string& btlog) {
-      char suffix[32];
-      std::snprintf(suffix, sizeof suffix, ".i%03d.", t.insertion);
-      const std::string base = (std::filesystem::path(req.log_path).parent_path() / (req.run_id + suffix)).string();
-      common::writeFileAtomic(base + "btlog", btlog);
-      common::writeFileAtomic(base + "rec", rec);
+      writeTrialFiles(req.log_path, req.run_id, t.insertion, rec, btlog);
     };
     runPegRing(specOf(req.spec), req.group, req.seed,
                {[&](const RunHeader& h) {

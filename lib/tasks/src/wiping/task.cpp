@@ -8,6 +8,7 @@
 
 #include "bt/factory.hpp"
 #include "dmp/skill_file.hpp"
+#include "tasks/recording/trial_files.hpp"
 #include "tasks/wiping/wiping_nodes.hpp"
 #include "tasks/wiping/wiping_runner.hpp"
 #include "tasks/wiping/wiping_table.hpp"
@@ -236,7 +237,15 @@ class WipingTask final : public Task {
   std::vector<std::string> runFileSuffixes() const override { return {".jsonl", "-path.csv", "-parts.csv"}; }
 
   void run(const RunRequest& req) const override {
-    const WipingRunResult r = runWipingTrial(specOf(req.spec), req.seed);
+    // A wiping run is one trial (insertion 0 in --record's terms).
+    WipingTrialOptions options;
+    if (req.record.captures(req.seed, 0)) options.record_rate_hz = kDefaultRecordRateHz;
+    WipingRunResult r = runWipingTrial(specOf(req.spec), req.seed, options);
+    if (r.recorder && req.record.keeps(req.seed, 0, r.success)) {
+      r.recording_header["group"] = req.group;
+      r.recording_header["run_id"] = req.run_id;
+      writeTrialFiles(req.log_path, req.run_id, 0, r.recorder->encode(r.recording_header), r.btlog);
+    }
     writeRunFiles(fs::path(req.log_path).parent_path().parent_path().string(), req.run_id, req.group, specOf(req.spec), r);
     req.trial_done(!r.error.empty());
   }

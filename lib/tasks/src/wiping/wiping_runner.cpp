@@ -4,10 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "bt/btlog.hpp"
 #include "bt/factory.hpp"
 #include "bt/trace.hpp"
 #include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
+#include "tasks/recording/scene.hpp"
+#include "tasks/recording/trial_files.hpp"
 #include "tasks/wiping/wiping_nodes.hpp"
 
 namespace tasks::wiping {
@@ -74,6 +77,34 @@ common::Json detectionRecord(const DetectionFrame& frame, const FrameScore& scor
           {"false_blobs", score.false_blobs}, {"occluded", score.occluded}, {"detections", parts}};
 }
 
+std::vector<RecordChannel> recordChannels(const sim::World& world) {
+  std::vector<RecordChannel> channels = bodyPoseChannels(world);
+  channels.push_back({"flange_commanded", 7});  ///< the impedance set point (mount face)
+  channels.push_back({"wrench_true", 6});       ///< noise-free, unfiltered, tared (sensor frame)
+  channels.push_back({"wrench_measured", 6});   ///< what the controller reads
+  channels.push_back({"skill", 1});             ///< 0 holding, 1 transfer, 2 leave / back to the track, 3 stroke
+  return channels;
+}
+
+/// One frame of a recorded run: poses, set point, wrenches, active skill, the contacts of the last step.
+void recordFrame(TrialRecorder& recorder, const sim::World& world, const WipingController& controller,
+                 std::vector<Eigen::Isometry3d>& poses, std::vector<sim::ContactForce>& contacts) {
+  float* out = putPose(putBodyPoses(world, poses, recorder.addFrame(world.time_s()) + 2), world.commandedFlangePose());
+  const sim::Wrench truth = world.trueSensorWrench(), measured = world.sensorWrench();
+  for (int i = 0; i < 6; ++i) out[i] = static_cast<float>(truth[i]);
+  for (int i = 0; i < 6; ++i) out[6 + i] = static_cast<float>(measured[i]);
+  out[12] = static_cast<float>(controller.activeSkill());
+  contacts.clear();
+  world.appendContactForces(contacts);
+  for (const auto& c : contacts) recorder.addContact(c.position_m.data(), c.force_n.data());
+}
+
+common::Json points(const std::vector<Eigen::Vector3d>& ps) {
+  common::Json out = common::Json::array();
+  for (const auto& p : ps) out.push_back({p.x(), p.y(), p.z()});
+  return out;
+}
+
 }  // namespace
 
 WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed, const WipingTrialOptions& options) {
@@ -121,6 +152,14 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   tree.blackboard().set<WipingContext*>("wiping_context", &context);
   tree.setClock([&world] { return world.time_s(); });
   bt::TickTrace trace(tree, 1 << 16);
+  if (options.record_rate_hz > 0)
+    result.recorder = std::make_shared<TrialRecorder>(options.record_rate_hz, recordChannels(world), spec.max_sim_time_s);
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<sim::ContactForce> contacts;
+  auto record = [&] {
+    if (result.recorder && result.recorder->due(world.time_s())) recordFrame(*result.recorder, world, controller, poses, contacts);
+  };
+  record();
 
   DragScheduler drags(spec.disturbances);
   const double dt = world_spec.dt_s;
@@ -137,6 +176,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
       controller.setDisturbed(disturbed(world.time_s()));
       controller.step();
       world.step();
+      record();
       if (spec.perception.source == PerceptionSource::camera) perceive();
       if (world.time_s() + 1e-12 >= next_sample_s) {
         result.path.push_back({world.time_s(), controller.padPosition_m(), controller.activeSkill(),
@@ -166,6 +206,26 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   result.detection = perception.stats();
   result.layout_detection = perception.layoutStats();
   result.camera_wall_s = world.cameraWall_s();
+  if (result.recorder) {
+    result.recording_header = {{"task", "wiping"},
+                               {"experiment", spec.name},
+                               {"seed", seed},
+                               {"policy", ""},
+                               {"insertion", 0},
+                               {"bodies", sceneJson(world)},
+                               {"sensor_frame", sensorFrameJson(world)},
+                               {"thresholds", {{"contact_force_n", spec.force.contact_force_n},
+                                               {"contact_threshold_n", spec.force.contact_threshold_n}}},
+                               {"trial", {{"attempts", result.stats.strokes_started},
+                                          {"success", result.success},
+                                          {"tree_status", result.tree_status},
+                                          {"parts", result.parts},
+                                          {"parts_in_zone", result.parts_in_zone},
+                                          {"parts_initial_m", points(result.parts_initial_m)},
+                                          {"parts_final_m", points(result.parts_final_m)}}},
+                               {"tree", treeRecordingJson(tree, trace)}};
+    result.btlog = bt::encodeBtLog(tree, trace.transitions(), 0);
+  }
   std::ostringstream lines;
   if (spec.log_tick_trace) trace.writeJsonLines(lines);
   std::istringstream in(lines.str());

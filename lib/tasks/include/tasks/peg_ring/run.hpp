@@ -14,6 +14,7 @@
 #include "tasks/experiment_spec.hpp"
 #include "tasks/peg_ring/records.hpp"
 #include "tasks/recording/record_selection.hpp"
+#include "tasks/recording/trial_recording.hpp"
 
 namespace tasks::peg_ring {
 
@@ -21,7 +22,7 @@ namespace tasks::peg_ring {
 /// and the tree; it never changes what a trial does.
 struct RunRecording {
   RecordSelection selection;
-  double rate_hz = 100;
+  double rate_hz = kDefaultRecordRateHz;
   /// A kept trial: its recording (.rec bytes) and its tick trace as a BehaviorTree.CPP FileLogger2 log.
   std::function<void(const TrialRecord&, const std::string& rec, const std::string& btlog)> on_recording;
 };

@@ -18,6 +18,9 @@
 
 namespace tasks {
 
+/// Frames per second of simulation time of every `--record`ed trial.
+constexpr double kDefaultRecordRateHz = 100;
+
 struct RecordChannel {
   std::string name;
   int size = 1;

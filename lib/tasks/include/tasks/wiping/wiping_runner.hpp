@@ -10,11 +10,13 @@
 //   plots/path-<id>.png the paper's Fig. 7 (`harness plot`): path coloured by active skill, disturbances red
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/json_file.hpp"
 #include "sim/world.hpp"
+#include "tasks/recording/trial_recording.hpp"
 #include "tasks/wiping/part_perception.hpp"
 #include "tasks/wiping/wiping_controller.hpp"
 #include "tasks/wiping/wiping_spec.hpp"
@@ -51,12 +53,20 @@ struct WipingRunResult {
   DetectionStats detection;         ///< over every camera frame of the run
   DetectionStats layout_detection;  ///< frame 0: the scattered layout
   double camera_wall_s = 0;  ///< of wall_s: taking the camera's frames (ray casts, noise)
+  /// WipingTrialOptions::record_rate_hz > 0: the run's frames (tasks/recording/trial_recording.hpp; the
+  /// header lacks "group" and "run_id", which the caller adds before TrialRecorder::encode) and its tick trace
+  /// as a BehaviorTree.CPP FileLogger2 log.
+  std::shared_ptr<TrialRecorder> recorder;
+  common::Json recording_header;
+  std::string btlog;
 };
 
 struct WipingTrialOptions {
   /// Installed with sim::World::tamperGroundTruth once the layout is made (tests: garbage truth must not
   /// matter to a camera run). Metrics read the real truth.
   std::function<void(sim::GroundTruth&)> tamper_truth;
+  /// > 0: record the run (`harness run --record`) at this rate, from the simulation clock.
+  double record_rate_hz = 0;
 };
 
 /// One run. Throws common::InputError for bad skill or tree files.
