@@ -5,6 +5,7 @@ find_package(Ceres REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)  # trial recordings (lib/tasks/src/recording): the frames, byte-shuffled and deflated
 
 # Bullet in double precision only. Debian ships both builds side by side; mixing a float library with
 # double headers (or the reverse) links or silently corrupts memory, so refuse it at configure time.

@@ -10,6 +10,7 @@
 // Usage: node browser_test.mjs CHROMIUM PAGE.html RESULT_DIR SCREENSHOT.png
 import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
 import { join, resolve } from 'node:path';
+import { inflateSync } from 'node:zlib';
 import { launchChromium } from './cdp.mjs';
 import { decodePng, colourStats } from './png.mjs';
 
@@ -27,7 +28,13 @@ function readRecording(path) {
   const offsets = {};
   let stride = 0;
   for (const c of header.channels) { offsets[c.name] = stride; stride += c.size; }
-  const frames = new Float32Array(b.buffer.slice(b.byteOffset + 12 + h, b.byteOffset + 12 + h + 4 * header.frame_count * stride));
+  // Deflated; the frames stored column by column, byte plane by byte plane (trial_recording.hpp).
+  const raw = inflateSync(b.subarray(12 + h));
+  const frames = new Float32Array(header.frame_count * stride), bytes = new Uint8Array(frames.buffer);
+  let at = 0;
+  for (let byte = 0; byte < 4; ++byte)
+    for (let c = 0; c < stride; ++c)
+      for (let r = 0; r < header.frame_count; ++r) bytes[4 * (r * stride + c) + byte] = raw[at++];
   return { header, stride, offsets, frames, at: (k, name, n) => Array.from(frames.subarray(k * stride + offsets[name], k * stride + offsets[name] + n)) };
 }
 

@@ -1,10 +1,20 @@
 // Decodes a trial recording (.rec, layout in lib/tasks/include/tasks/recording/trial_recording.hpp).
+import { unzlibSync } from 'fflate';
 
 export function base64ToBytes(b64) {
   const bin = atob(b64);
   const bytes = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
   return bytes;
+}
+
+function unshuffle(raw, at, rows, columns) {
+  const out = new Float32Array(rows * columns);
+  const bytes = new Uint8Array(out.buffer);  // little-endian, as every machine the page runs on
+  for (let b = 0; b < 4; ++b)
+    for (let c = 0; c < columns; ++c)
+      for (let r = 0; r < rows; ++r) bytes[4 * (r * columns + c) + b] = raw[at++];
+  return out;
 }
 
 export function decodeRecording(bytes) {
@@ -19,10 +29,10 @@ export function decodeRecording(bytes) {
     offsets[c.name] = stride;
     stride += c.size;
   }
-  // Float32Array needs 4-byte alignment: copy the payload into its own buffer.
-  const payload = bytes.slice(12 + h);
-  const frames = new Float32Array(payload.buffer, 0, header.frame_count * stride);
-  const contacts = new Float32Array(payload.buffer, 4 * frames.length, header.contact_count * 6);
+  // The payload is deflated, each array stored column by column and byte plane by byte plane.
+  const raw = unzlibSync(bytes.subarray(12 + h));
+  const frames = unshuffle(raw, 0, header.frame_count, stride);
+  const contacts = unshuffle(raw, 4 * frames.length, header.contact_count, 6);
   const contactStart = new Uint32Array(header.frame_count + 1);
   for (let k = 0; k < header.frame_count; ++k)
     contactStart[k + 1] = contactStart[k] + frames[k * stride + offsets.contacts];

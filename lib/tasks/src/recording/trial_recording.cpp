@@ -1,5 +1,7 @@
 #include "tasks/recording/trial_recording.hpp"
 
+#include <zlib.h>
+
 #include <cstring>
 #include <stdexcept>
 
@@ -11,11 +13,25 @@ namespace {
 constexpr char kMagic[] = "SKREC01\n";
 constexpr std::size_t kMagicSize = 8, kPrefix = 12, kContactFloats = 6;
 
-void appendFloats(std::string& out, const std::vector<float>& v) {
+// The payload is the frames, then the contacts, each float32 array stored column by column and byte plane
+// by byte plane (all first bytes of a column, then all second bytes, ...) and deflated with zlib. A column
+// changes slowly from frame to frame, so its high bytes repeat: 364 kB of a 20-attempt insertion become
+// 190 kB (deflate alone: 262 kB). Lossless.
+void appendShuffled(std::string& out, const std::vector<float>& v, std::size_t columns) {
   static_assert(sizeof(float) == 4, "float32 expected");
-  const std::size_t at = out.size();
-  out.resize(at + 4 * v.size());
-  std::memcpy(&out[at], v.data(), 4 * v.size());  // the machines we build for are little-endian
+  const std::size_t rows = columns ? v.size() / columns : 0;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());  // little-endian machines only
+  for (std::size_t b = 0; b < 4; ++b)
+    for (std::size_t c = 0; c < columns; ++c)
+      for (std::size_t r = 0; r < rows; ++r) out += static_cast<char>(bytes[4 * (r * columns + c) + b]);
+}
+
+void readShuffled(const unsigned char* in, std::vector<float>& v, std::size_t columns) {
+  const std::size_t rows = columns ? v.size() / columns : 0;
+  auto* bytes = reinterpret_cast<unsigned char*>(v.data());
+  for (std::size_t b = 0; b < 4; ++b)
+    for (std::size_t c = 0; c < columns; ++c)
+      for (std::size_t r = 0; r < rows; ++r) bytes[4 * (r * columns + c) + b] = *in++;
 }
 
 }  // namespace
@@ -62,7 +78,7 @@ int TrialRecorder::offset(const std::string& channel) const {
 
 std::string TrialRecorder::encode(common::Json header) const {
   header["kind"] = "trial_recording";
-  header["version"] = 1;
+  header["version"] = 2;
   header["rate_hz"] = rate_hz_;
   header["frame_count"] = frame_count_;
   header["contact_count"] = contacts_.size() / kContactFloats;
@@ -75,9 +91,17 @@ std::string TrialRecorder::encode(common::Json header) const {
   const auto h = static_cast<std::uint32_t>(json.size());
   for (int i = 0; i < 4; ++i) out += static_cast<char>((h >> (8 * i)) & 0xFF);
   out += json;
-  appendFloats(out, frames_);
-  appendFloats(out, contacts_);
-  return out;
+  std::string raw;
+  raw.reserve(4 * (frames_.size() + contacts_.size()));
+  appendShuffled(raw, frames_, static_cast<std::size_t>(stride_));
+  appendShuffled(raw, contacts_, kContactFloats);
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::string packed(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(&packed[0]), &size, reinterpret_cast<const Bytef*>(raw.data()),
+                static_cast<uLong>(raw.size()), 6) != Z_OK)
+    throw std::runtime_error("TrialRecorder: zlib could not compress the frames");
+  packed.resize(size);
+  return out + packed;
 }
 
 int TrialRecording::offset(const std::string& channel) const {
@@ -104,7 +128,7 @@ TrialRecording decodeTrialRecording(const std::string& bytes, const std::string&
   if (rec.header.is_discarded() || !rec.header.is_object()) throw fail("", "the header is not a JSON object");
   try {
     if (rec.header.at("kind") != "trial_recording") throw fail("kind", "expected \"trial_recording\"");
-    if (rec.header.at("version") != 1) throw fail("version", "unknown version (this harness reads 1)");
+    if (rec.header.at("version") != 2) throw fail("version", "unknown version (this harness reads 2)");
     for (const auto& c : rec.header.at("channels")) {
       const int size = c.at("size").get<int>();
       if (size < 1) throw fail("channels", "a channel of size < 1");
@@ -113,12 +137,21 @@ TrialRecording decodeTrialRecording(const std::string& bytes, const std::string&
     rec.frame_count = rec.header.at("frame_count").get<std::size_t>();
     const auto contact_count = rec.header.at("contact_count").get<std::size_t>();
     const std::size_t frame_floats = rec.frame_count * static_cast<std::size_t>(rec.stride);
-    if ((bytes.size() - kPrefix - h) != 4 * (frame_floats + kContactFloats * contact_count))
-      throw fail("frame_count", "the file's size does not match frame_count and contact_count");
+    if (frame_floats > (std::size_t{1} << 32) || contact_count > (std::size_t{1} << 30))
+      throw fail("frame_count", "frame_count or contact_count too large");
     rec.frames.resize(frame_floats);
     rec.contacts.resize(kContactFloats * contact_count);
-    std::memcpy(rec.frames.data(), bytes.data() + kPrefix + h, 4 * frame_floats);
-    std::memcpy(rec.contacts.data(), bytes.data() + kPrefix + h + 4 * frame_floats, 4 * rec.contacts.size());
+    const std::size_t raw_size = 4 * (rec.frames.size() + rec.contacts.size());
+    std::string raw(raw_size, '\0');
+    uLongf size = static_cast<uLongf>(raw_size);
+    uLong packed = static_cast<uLong>(bytes.size() - kPrefix - h);
+    if (uncompress2(reinterpret_cast<Bytef*>(&raw[0]), &size, reinterpret_cast<const Bytef*>(bytes.data() + kPrefix + h),
+                    &packed) != Z_OK ||
+        size != raw_size || packed != bytes.size() - kPrefix - h)
+      throw fail("frame_count", "the frames do not inflate to frame_count and contact_count");
+    const auto* in = reinterpret_cast<const unsigned char*>(raw.data());
+    readShuffled(in, rec.frames, static_cast<std::size_t>(rec.stride));
+    readShuffled(in + 4 * rec.frames.size(), rec.contacts, kContactFloats);
   } catch (const common::Json::exception& e) {
     throw fail("", std::string("malformed header: ") + e.what());
   }

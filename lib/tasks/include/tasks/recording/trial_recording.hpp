@@ -5,11 +5,14 @@
 // File layout (little-endian):
 //   "SKREC01\n"          8 bytes
 //   header size H         uint32; 12 + H is a multiple of 4 (the JSON is padded with spaces)
-//   header                H bytes of JSON: {"kind":"trial_recording","version":1,"rate_hz",
+//   header                H bytes of JSON: {"kind":"trial_recording","version":2,"rate_hz",
 //                         "frame_count","contact_count","channels":[{"name","size"}...], ...the task's keys}
-//   frames                float32[frame_count][stride], stride = sum of the channel sizes; channel 0 is
+//   payload               zlib (deflate) of: frames, then contacts, each stored column by column and byte
+//                         plane by byte plane (for each of the float's 4 bytes, low first: that byte of
+//                         column 0 in every row, then of column 1, ...):
+//     frames              float32[frame_count][stride], stride = sum of the channel sizes; channel 0 is
 //                         "t_s" (trial time), channel 1 "contacts" (how many contact records the frame has)
-//   contacts              float32[contact_count][6]: point (m) and force (N), world frame, frame by frame
+//     contacts            float32[contact_count][6]: point (m) and force (N), world frame, frame by frame
 #include <cstdint>
 #include <string>
 #include <vector>
