@@ -1,5 +1,6 @@
 // Paper Table I as a truth table: every control node, every combination of child results
-// (Success, Failure, Running) for 1 to 3 children, one tick from Idle.
+// (Success, Failure, Running) for 1 to 3 children, one tick from Idle; and for the ordered nodes the
+// tick after a child ran: where it resumes (memory) or restarts (reactive), for each outcome of that child.
 #include <catch2/catch.hpp>
 
 #include "scripted_nodes.hpp"
@@ -125,4 +126,70 @@ TEST_CASE("A finished root is reset so the next tick starts the tree over") {
   CHECK(tree.tickOnce() == Status::Success);
   CHECK(script.count("start:a") == 2);
   CHECK(tree.lastStatus() == Status::Success);
+}
+
+namespace {
+
+/// A tree of `kids.size()` scripted actions under `control`: c<i> returns kids[i] on the first tick,
+/// and, for the child that ran, `then` on the second; the others keep their first result.
+struct TwoTicks {
+  Status first;
+  Status second;
+  std::vector<std::uint64_t> child_ticks;  // after both ticks
+};
+
+TwoTicks tickTwiceWith(const std::string& control, const std::vector<Status>& kids, Status then) {
+  bt_test::Script script;
+  bt::Factory factory;
+  bt_test::registerScripted(factory, script);
+  std::string body = "<" + control + ">";
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    const std::string name = "c" + std::to_string(i);
+    body += "<Act name=\"" + name + "\"/>";
+    script.steady[name] = kids[i];
+    if (kids[i] == Status::Running) script.script[name] = {Status::Running, then};
+  }
+  body += "</" + control + ">";
+  bt::Tree tree = factory.createTreeFromText(bt_test::xmlTree(body));
+  TwoTicks out{tree.tickOnce(), tree.tickOnce(), {}};
+  for (const bt::Node* child : tree.root().children()) out.child_ticks.push_back(child->counts().ticks);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Truth table of the tick after a child ran: memory nodes resume it, reactive ones re-tick from child 0") {
+  struct Control {
+    const char* id;
+    Status pass;
+    bool reactive;
+  };
+  for (const Control c : {Control{"Sequence", Status::Success, false}, Control{"SequenceWithMemory", Status::Success, false},
+                          Control{"ReactiveSequence", Status::Success, true}, Control{"Fallback", Status::Failure, false},
+                          Control{"ReactiveFallback", Status::Failure, true}}) {
+    for (std::size_t n = 1; n <= 3; ++n) {
+      for (const auto& kids : allCombinations(n)) {
+        std::size_t ticked = 0;
+        if (expectedOrdered(kids, c.pass, ticked) != Status::Running) continue;
+        const std::size_t r = ticked - 1;  // the child that ran
+        for (Status then : kResults) {
+          INFO(c.id << " children " << describe(kids) << ", c" << r << " then " << bt_test::letter(then));
+          const TwoTicks got = tickTwiceWith(c.id, kids, then);
+          CHECK(got.first == Status::Running);
+          // After the running child, the rest of the table applies to its new result and the later children.
+          std::vector<Status> rest{then};
+          rest.insert(rest.end(), kids.begin() + static_cast<std::ptrdiff_t>(r) + 1, kids.end());
+          std::size_t ticked_rest = 0;
+          CHECK(got.second == expectedOrdered(rest, c.pass, ticked_rest));
+          for (std::size_t i = 0; i < n; ++i) {
+            std::uint64_t expected_ticks = 0;
+            if (i < r) expected_ticks = c.reactive ? 2 : 1;
+            else if (i == r) expected_ticks = 2;
+            else expected_ticks = i - r < ticked_rest ? 1 : 0;
+            CHECK(got.child_ticks[i] == expected_ticks);
+          }
+        }
+      }
+    }
+  }
 }

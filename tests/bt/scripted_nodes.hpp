@@ -1,6 +1,7 @@
 #pragma once
 // Test leaves whose results a test scripts tick by tick, and which log what the engine did to them.
 #include <deque>
+#include <functional>
 #include <memory>
 #include <map>
 #include <string>
@@ -73,12 +74,8 @@ class ScriptedCondition final : public bt::ConditionNode {
 };
 
 inline void registerScripted(bt::Factory& f, Script& s) {
-  f.registerManifest({"Act", bt::NodeCategory::Action, {}, [&s](const std::string& n, const bt::NodeConfig& c) {
-                        return std::unique_ptr<bt::Node>(std::make_unique<ScriptedAction>(n, c, s));
-                      }});
-  f.registerManifest({"Cond", bt::NodeCategory::Condition, {}, [&s](const std::string& n, const bt::NodeConfig& c) {
-                        return std::unique_ptr<bt::Node>(std::make_unique<ScriptedCondition>(n, c, s));
-                      }});
+  f.registerNodeType<ScriptedAction>("Act", std::ref(s));
+  f.registerNodeType<ScriptedCondition>("Cond", std::ref(s));
 }
 
 /// Wraps one tree body in the v4 envelope.

@@ -8,7 +8,7 @@ namespace tasks {
 void registerTaskNodes(bt::Factory& factory) {
   // Without a live task context: enough to build (validate, render) a tree, not to tick it.
   peg_ring::registerPegRingNodes(factory, nullptr);
-  wiping::registerWipingNodes(factory);
+  wiping::registerWipingNodes(factory, nullptr);
 }
 
 }  // namespace tasks

@@ -26,33 +26,39 @@ class ControlNode : public Node {
   void halt() override { resetChildren(); }
 };
 
-class SequenceNode final : public ControlNode {
+/// The other finished status: Success <-> Failure (what a Sequence returns when no child stopped it).
+Status otherOutcome(Status stop_on) noexcept;
+
+/// Shared by Sequence, SequenceWithMemory and Fallback: ticks the children in order and resumes a
+/// Running child on the next tick. A child returning `stop_on` (Failure for the sequences, Success for
+/// Fallback) ends the node with that status; the other outcome moves on to the next child. With
+/// `keep_position`, a stop and a halt keep the position, so the next tick re-ticks the child that stopped it.
+class OrderedNode : public ControlNode {
  public:
-  using ControlNode::ControlNode;
+  OrderedNode(std::string name, NodeConfig config, Status stop_on, bool keep_position)
+      : ControlNode(std::move(name), std::move(config)), stop_on_(stop_on), keep_position_(keep_position) {}
 
  private:
-  Status tick() override;
-  void halt() override;
+  Status tick() final;
+  void halt() final;
+  Status stop_on_;
+  bool keep_position_;
   std::size_t current_ = 0;
 };
 
-class SequenceWithMemoryNode final : public ControlNode {
+class SequenceNode final : public OrderedNode {
  public:
-  using ControlNode::ControlNode;
-
- private:
-  Status tick() override;
-  std::size_t current_ = 0;  // kept across Failure and halt (BehaviorTree.CPP v4)
+  SequenceNode(std::string name, NodeConfig config);
 };
 
-class FallbackNode final : public ControlNode {
+class SequenceWithMemoryNode final : public OrderedNode {
  public:
-  using ControlNode::ControlNode;
+  SequenceWithMemoryNode(std::string name, NodeConfig config);
+};
 
- private:
-  Status tick() override;
-  void halt() override;
-  std::size_t current_ = 0;
+class FallbackNode final : public OrderedNode {
+ public:
+  FallbackNode(std::string name, NodeConfig config);
 };
 
 /// Shared by ReactiveSequence and ReactiveFallback: `stop_on` is the status that ends the loop.
@@ -70,14 +76,12 @@ class ReactiveNode : public ControlNode {
 
 class ReactiveSequenceNode final : public ReactiveNode {
  public:
-  ReactiveSequenceNode(std::string name, NodeConfig config)
-      : ReactiveNode(std::move(name), std::move(config), Status::Failure) {}
+  ReactiveSequenceNode(std::string name, NodeConfig config);
 };
 
 class ReactiveFallbackNode final : public ReactiveNode {
  public:
-  ReactiveFallbackNode(std::string name, NodeConfig config)
-      : ReactiveNode(std::move(name), std::move(config), Status::Success) {}
+  ReactiveFallbackNode(std::string name, NodeConfig config);
 };
 
 class ParallelNode final : public ControlNode {

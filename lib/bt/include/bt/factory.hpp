@@ -3,6 +3,7 @@
 //
 //   bt::Factory factory;                      // built-in control nodes and decorators are registered
 //   factory.registerNodeType<Insert>("Insert");   // Insert(const std::string&, const bt::NodeConfig&)
+//   factory.registerNodeType<Place>("Place", &ctx);  // Place(const std::string&, const bt::NodeConfig&, Ctx*)
 //   factory.registerSimpleCondition("Inserted", [](bt::Node& n) { ... });
 //   bt::Tree tree = factory.createTreeFromFile("experiments/trees/peg_ring.xml");
 //
@@ -53,17 +54,19 @@ class Factory {
   /// Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful, Repeat, Timeout, AlwaysSuccess, AlwaysFailure.
   Factory();
 
-  /// T must be constructible from (const std::string& name, const NodeConfig&); its ports come from
-  /// a static T::providedPorts() if it has one. Throws std::logic_error if `id` is taken.
-  template <class T>
-  void registerNodeType(const std::string& id) {
-    static_assert(std::is_constructible_v<T, const std::string&, const NodeConfig&>,
-                  "node types need a constructor T(const std::string& name, const bt::NodeConfig& config)");
+  /// Registers node type T under `id`, as BehaviorTree.CPP v4 does: every instance is built as
+  /// T(name, config, args...), with copies of `args` taken here (pass a pointer or std::ref to share an
+  /// object; it must outlive the trees built). Ports come from a static T::providedPorts() if T has one.
+  /// Throws std::logic_error if `id` is taken.
+  template <class T, class... Args>
+  void registerNodeType(const std::string& id, Args... args) {
+    static_assert(std::is_constructible_v<T, const std::string&, const NodeConfig&, const Args&...>,
+                  "node types need a constructor T(const std::string& name, const bt::NodeConfig& config, args...)");
     PortsList ports;
     if constexpr (detail::HasProvidedPorts<T>::value) ports = T::providedPorts();
     registerManifest({id, detail::categoryOf<T>(), std::move(ports),
-                      [](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
-                        return std::make_unique<T>(name, config);
+                      [args...](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
+                        return std::make_unique<T>(name, config, args...);
                       }});
   }
   void registerSimpleAction(const std::string& id, TickFunction fn, PortsList ports = {});

@@ -2,27 +2,8 @@
 
 namespace bt {
 
-Status FallbackNode::tick() {
-  if (status() == Status::Idle) setStatus(Status::Running);
-  const auto& kids = children();
-  while (current_ < kids.size()) {
-    const Status s = kids[current_]->executeTick();
-    if (s == Status::Running) return s;
-    if (s == Status::Success) {
-      resetChildren();
-      current_ = 0;
-      return s;
-    }
-    ++current_;
-  }
-  resetChildren();
-  current_ = 0;
-  return Status::Failure;
-}
-
-void FallbackNode::halt() {
-  current_ = 0;
-  resetChildren();
-}
+// Sequence with Success and Failure swapped: the first child that succeeds ends it.
+FallbackNode::FallbackNode(std::string name, NodeConfig config)
+    : OrderedNode(std::move(name), std::move(config), Status::Success, /*keep_position=*/false) {}
 
 }  // namespace bt

@@ -2,6 +2,13 @@
 
 namespace bt {
 
+ReactiveSequenceNode::ReactiveSequenceNode(std::string name, NodeConfig config)
+    : ReactiveNode(std::move(name), std::move(config), Status::Failure) {}
+
+// ReactiveSequence with Success and Failure swapped.
+ReactiveFallbackNode::ReactiveFallbackNode(std::string name, NodeConfig config)
+    : ReactiveNode(std::move(name), std::move(config), Status::Success) {}
+
 // ReactiveSequence (stop_on_ = Failure) and ReactiveFallback (stop_on_ = Success).
 // BehaviorTree.CPP v4 semantics, with one guarantee added: while a child other than the running one
 // is ticked, the running one is registered as preempted, so that if a stateful action starts in the
@@ -36,7 +43,7 @@ Status ReactiveNode::tick() {
   }
   resetChildren();
   running_ = -1;
-  return stop_on_ == Status::Failure ? Status::Success : Status::Failure;
+  return otherOutcome(stop_on_);
 }
 
 void ReactiveNode::halt() {

@@ -2,45 +2,12 @@
 
 namespace bt {
 
-Status SequenceNode::tick() {
-  if (status() == Status::Idle) setStatus(Status::Running);
-  const auto& kids = children();
-  while (current_ < kids.size()) {
-    const Status s = kids[current_]->executeTick();
-    if (s == Status::Running) return s;
-    if (s == Status::Failure) {
-      resetChildren();
-      current_ = 0;
-      return s;
-    }
-    ++current_;
-  }
-  resetChildren();
-  current_ = 0;
-  return Status::Success;
-}
+// A Failure resets every child and ends the sequence; the next tick starts again at child 0.
+SequenceNode::SequenceNode(std::string name, NodeConfig config)
+    : OrderedNode(std::move(name), std::move(config), Status::Failure, /*keep_position=*/false) {}
 
-void SequenceNode::halt() {
-  current_ = 0;
-  resetChildren();
-}
-
-Status SequenceWithMemoryNode::tick() {
-  if (status() == Status::Idle) setStatus(Status::Running);
-  const auto& kids = children();
-  while (current_ < kids.size()) {
-    const Status s = kids[current_]->executeTick();
-    if (s == Status::Running) return s;
-    if (s == Status::Failure) {
-      // Keep the position: the next tick retries this child, finished ones are not redone.
-      haltChildren(current_);
-      return s;
-    }
-    ++current_;
-  }
-  resetChildren();
-  current_ = 0;
-  return Status::Success;
-}
+// A Failure (or a halt) keeps the position: the next tick re-ticks the failed child, finished ones are not redone.
+SequenceWithMemoryNode::SequenceWithMemoryNode(std::string name, NodeConfig config)
+    : OrderedNode(std::move(name), std::move(config), Status::Failure, /*keep_position=*/true) {}
 
 }  // namespace bt

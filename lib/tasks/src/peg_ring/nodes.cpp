@@ -1,39 +1,30 @@
 #include "tasks/peg_ring/nodes.hpp"
 
-#include <stdexcept>
+#include "tasks/context_node.hpp"
 
 namespace tasks::peg_ring {
 namespace {
 
 using bt::Status;
 
-PegRingContext& need(PegRingContext* c, const std::string& path) {
-  if (c == nullptr) throw std::logic_error(path + ": peg-ring node ticked without a task context");
-  return *c;
-}
+template <class Base>
+using PegRingNode = ContextNode<Base, PegRingContext>;
 
-class AtApproachPose final : public bt::ConditionNode {
+class AtApproachPose final : public PegRingNode<bt::ConditionNode> {
  public:
-  AtApproachPose(const std::string& name, const bt::NodeConfig& config, PegRingContext* c)
-      : ConditionNode(name, config), c_(c) {}
+  using ContextNode::ContextNode;
 
  private:
-  Status tick() override { return need(c_, path()).atApproachPoint() ? Status::Success : Status::Failure; }
-  PegRingContext* c_;
+  Status tick() override { return ctx().atApproachPoint() ? Status::Success : Status::Failure; }
 };
 
 /// A stateful action that runs one motion of the context to its end.
-class MotionAction : public bt::StatefulActionNode {
+class MotionAction : public PegRingNode<bt::StatefulActionNode> {
  public:
-  MotionAction(const std::string& name, const bt::NodeConfig& config, PegRingContext* c)
-      : StatefulActionNode(name, config), c_(c) {}
+  using ContextNode::ContextNode;
 
  protected:
-  PegRingContext& ctx() { return need(c_, path()); }
   void onHalted() override { ctx().stopMotion(); }
-
- private:
-  PegRingContext* c_;
 };
 
 class MoveToApproach final : public MotionAction {
@@ -75,15 +66,13 @@ class WatchForce final : public MotionAction {
   void onHalted() override {}  // the motion belongs to Insert
 };
 
-class InsertionSucceeded final : public bt::ConditionNode {
+class InsertionSucceeded final : public PegRingNode<bt::ConditionNode> {
  public:
-  InsertionSucceeded(const std::string& name, const bt::NodeConfig& config, PegRingContext* c)
-      : ConditionNode(name, config), c_(c) {}
+  using ContextNode::ContextNode;
 
  private:
   // Ticked once per concluded descent (the Sequence keeps its place): the attempt is recorded here.
-  Status tick() override { return need(c_, path()).concludeAttempt() ? Status::Success : Status::Failure; }
-  PegRingContext* c_;
+  Status tick() override { return ctx().concludeAttempt() ? Status::Success : Status::Failure; }
 };
 
 class PredictAndRealign final : public MotionAction {
@@ -111,24 +100,16 @@ class PlaceAndRetract final : public MotionAction {
   Status onRunning() override { return ctx().motionFinished() ? Status::Success : Status::Running; }
 };
 
-template <class T>
-void add(bt::Factory& f, const std::string& id, PegRingContext* c) {
-  f.registerManifest({id, bt::detail::categoryOf<T>(), {},
-                      [c](const std::string& name, const bt::NodeConfig& config) -> std::unique_ptr<bt::Node> {
-                        return std::make_unique<T>(name, config, c);
-                      }});
-}
-
 }  // namespace
 
 void registerPegRingNodes(bt::Factory& factory, PegRingContext* context) {
-  add<AtApproachPose>(factory, "AtApproachPose", context);
-  add<MoveToApproach>(factory, "MoveToApproach", context);
-  add<Insert>(factory, "Insert", context);
-  add<WatchForce>(factory, "WatchForce", context);
-  add<InsertionSucceeded>(factory, "InsertionSucceeded", context);
-  add<PredictAndRealign>(factory, "PredictAndRealign", context);
-  add<PlaceAndRetract>(factory, "PlaceAndRetract", context);
+  factory.registerNodeType<AtApproachPose>("AtApproachPose", context);
+  factory.registerNodeType<MoveToApproach>("MoveToApproach", context);
+  factory.registerNodeType<Insert>("Insert", context);
+  factory.registerNodeType<WatchForce>("WatchForce", context);
+  factory.registerNodeType<InsertionSucceeded>("InsertionSucceeded", context);
+  factory.registerNodeType<PredictAndRealign>("PredictAndRealign", context);
+  factory.registerNodeType<PlaceAndRetract>("PlaceAndRetract", context);
 }
 
 }  // namespace tasks::peg_ring

@@ -226,7 +226,7 @@ class WipingTask final : public Task {
                                                              " skill here");
     }
     bt::Factory factory;
-    registerWipingNodes(factory);
+    registerWipingNodes(factory, nullptr);  // validation only: built, never ticked
     factory.createTreeFromFile(s.tree_path);
     out->header = s.header;
     return out;

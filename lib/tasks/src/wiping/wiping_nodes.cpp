@@ -1,16 +1,13 @@
 #include "tasks/wiping/wiping_nodes.hpp"
 
 #include "bt/leaf_nodes.hpp"
+#include "tasks/context_node.hpp"
 
 namespace tasks::wiping {
 namespace {
 
-WipingContext& wipingContext(const bt::Node& node) {
-  const bt::Entry* e = node.blackboard().find(kContextKey);
-  if (e == nullptr || !e->written())
-    throw bt::LogicError(node.path() + ": no wiping context on the blackboard (run the tree with the wiping runner)");
-  return *node.blackboard().get<WipingContext*>(kContextKey);
-}
+template <class Base>
+using WipingNode = ContextNode<Base, WipingContext>;
 
 bt::Status toStatus(SkillStatus s) {
   switch (s) {
@@ -22,13 +19,13 @@ bt::Status toStatus(SkillStatus s) {
   return bt::Status::Failure;  // nothing is running: whatever was asked for did not happen
 }
 
-class TableClean final : public bt::ConditionNode {
+class TableClean final : public WipingNode<bt::ConditionNode> {
  public:
-  using bt::ConditionNode::ConditionNode;
+  using ContextNode::ContextNode;
 
  private:
   bt::Status tick() override {
-    const WipingContext& c = wipingContext(*this);
+    const WipingContext& c = ctx();
     const auto& setup = c.controller->setup();
     const auto& parts = *c.perceived_parts_m;
     return partsInEndZone(setup.frame, setup.scene, parts) == static_cast<int>(parts.size()) ? bt::Status::Success
@@ -36,9 +33,9 @@ class TableClean final : public bt::ConditionNode {
   }
 };
 
-class PlanStroke final : public bt::SyncActionNode {
+class PlanStroke final : public WipingNode<bt::SyncActionNode> {
  public:
-  using bt::SyncActionNode::SyncActionNode;
+  using ContextNode::ContextNode;
   static bt::PortsList providedPorts() {
     return {bt::OutputPort<Eigen::Vector2d>("start", "{stroke_start}", "pad centre where the stroke lands (x;y, m)"),
             bt::OutputPort<Eigen::Vector2d>("end", "{stroke_end}", "pad centre where the stroke ends (x;y, m)")};
@@ -46,7 +43,7 @@ class PlanStroke final : public bt::SyncActionNode {
 
  private:
   bt::Status onTick() override {
-    const WipingContext& c = wipingContext(*this);
+    const WipingContext& c = ctx();
     const auto& setup = c.controller->setup();
     const StrokePlan plan = planStroke(setup.frame, setup.scene, c.cleaning, *c.perceived_parts_m);
     if (!plan.valid) return bt::Status::Failure;
@@ -57,20 +54,20 @@ class PlanStroke final : public bt::SyncActionNode {
 };
 
 /// A displacement skill (1 or 2): started once, polled until the controller says it ended.
-class MoveAction : public bt::StatefulActionNode {
+class MoveAction : public WipingNode<bt::StatefulActionNode> {
  public:
-  using bt::StatefulActionNode::StatefulActionNode;
+  using ContextNode::ContextNode;
 
  protected:
   virtual void start(WipingController& controller) = 0;
 
  private:
   bt::Status onStart() override {
-    start(*wipingContext(*this).controller);
+    start(*ctx().controller);
     return bt::Status::Running;
   }
-  bt::Status onRunning() override { return toStatus(wipingContext(*this).controller->moveStatus()); }
-  void onHalted() override { wipingContext(*this).controller->hold(); }
+  bt::Status onRunning() override { return toStatus(ctx().controller->moveStatus()); }
+  void onHalted() override { ctx().controller->hold(); }
 };
 
 class TransferToStroke final : public MoveAction {
@@ -91,7 +88,7 @@ class ReturnToTrack final : public MoveAction {
 
  private:
   void start(WipingController& controller) override {
-    controller.startReturnToTrack(*wipingContext(*this).perceived_parts_m);
+    controller.startReturnToTrack(*ctx().perceived_parts_m);
   }
 };
 
@@ -103,21 +100,21 @@ class LeaveTable final : public MoveAction {
   void start(WipingController& controller) override { controller.startLeave(); }
 };
 
-class OnTrack final : public bt::ConditionNode {
+class OnTrack final : public WipingNode<bt::ConditionNode> {
  public:
-  using bt::ConditionNode::ConditionNode;
+  using ContextNode::ContextNode;
 
  private:
   bt::Status tick() override {
-    const WipingController& c = *wipingContext(*this).controller;
+    const WipingController& c = *ctx().controller;
     return c.trackDeviation_m() <= c.setup().recovery.deviation_threshold_m ? bt::Status::Success
                                                                             : bt::Status::Failure;
   }
 };
 
-class Wipe final : public bt::StatefulActionNode {
+class Wipe final : public WipingNode<bt::StatefulActionNode> {
  public:
-  using bt::StatefulActionNode::StatefulActionNode;
+  using ContextNode::ContextNode;
   static bt::PortsList providedPorts() {
     return {bt::InputPort<Eigen::Vector2d>("start", "pad centre where the stroke lands (x;y, m)"),
             bt::InputPort<Eigen::Vector2d>("end", "pad centre where the stroke ends (x;y, m)")};
@@ -125,23 +122,23 @@ class Wipe final : public bt::StatefulActionNode {
 
  private:
   bt::Status onStart() override {
-    wipingContext(*this).controller->startStroke(getInput<Eigen::Vector2d>("start"), getInput<Eigen::Vector2d>("end"));
+    ctx().controller->startStroke(getInput<Eigen::Vector2d>("start"), getInput<Eigen::Vector2d>("end"));
     return bt::Status::Running;
   }
-  bt::Status onRunning() override { return toStatus(wipingContext(*this).controller->strokeStatus()); }
-  void onHalted() override { wipingContext(*this).controller->pauseStroke(); }
+  bt::Status onRunning() override { return toStatus(ctx().controller->strokeStatus()); }
+  void onHalted() override { ctx().controller->pauseStroke(); }
 };
 
 }  // namespace
 
-void registerWipingNodes(bt::Factory& factory) {
-  factory.registerNodeType<TableClean>("TableClean");
-  factory.registerNodeType<PlanStroke>("PlanStroke");
-  factory.registerNodeType<TransferToStroke>("TransferToStroke");
-  factory.registerNodeType<OnTrack>("OnTrack");
-  factory.registerNodeType<Wipe>("Wipe");
-  factory.registerNodeType<ReturnToTrack>("ReturnToTrack");
-  factory.registerNodeType<LeaveTable>("LeaveTable");
+void registerWipingNodes(bt::Factory& factory, WipingContext* context) {
+  factory.registerNodeType<TableClean>("TableClean", context);
+  factory.registerNodeType<PlanStroke>("PlanStroke", context);
+  factory.registerNodeType<TransferToStroke>("TransferToStroke", context);
+  factory.registerNodeType<OnTrack>("OnTrack", context);
+  factory.registerNodeType<Wipe>("Wipe", context);
+  factory.registerNodeType<ReturnToTrack>("ReturnToTrack", context);
+  factory.registerNodeType<LeaveTable>("LeaveTable", context);
 }
 
 }  // namespace tasks::wiping

@@ -115,10 +115,6 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   checkDimension(skills.s2, spec.skill2_path, 3);
   checkDimension(skills.s3, spec.skill3_path, 2);
 
-  bt::Factory factory;
-  registerWipingNodes(factory);
-  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
-
   const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
   sim::World world(world_spec, seed);
   WipingSetup setup;
@@ -149,7 +145,9 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   };
   perceive();
   WipingContext context{&controller, &perception.parts_m(), spec.cleaning};
-  tree.blackboard().set<WipingContext*>("wiping_context", &context);
+  bt::Factory factory;
+  registerWipingNodes(factory, &context);
+  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
   tree.setClock([&world] { return world.time_s(); });
   bt::TickTrace trace(tree, 1 << 16);
   if (options.record_rate_hz > 0)

@@ -20,8 +20,9 @@
 
 namespace tasks::peg_ring {
 
-/// Registers the seven leaves. With `context` null the nodes can be built (to validate a tree file)
-/// but throw std::logic_error when ticked.
+/// Registers the seven leaves acting on `context` (a constructor argument of every node; it must outlive
+/// the trees built). With `context` null the nodes can be built (to validate a tree file) but throw
+/// bt::LogicError when ticked.
 void registerPegRingNodes(bt::Factory& factory, PegRingContext* context);
 
 }  // namespace tasks::peg_ring

@@ -11,8 +11,7 @@
 //                                free of perceived parts)
 //   LeaveTable        Action     skill 2: lift the pad off the table to hover height
 //
-// The nodes act on a WipingContext found on the root blackboard under "wiping_context" (a pointer
-// set by the runner). Without it they can be built (for `harness tree`) but not ticked.
+// The nodes act on the WipingContext given at registration (a constructor argument of every node).
 #include <string>
 
 #include "bt/factory.hpp"
@@ -28,9 +27,8 @@ struct WipingContext {
   CleaningSpec cleaning;
 };
 
-/// The blackboard key (on the root blackboard) of the WipingContext pointer.
-inline constexpr const char* kContextKey = "@wiping_context";
-
-void registerWipingNodes(bt::Factory& factory);
+/// Registers the seven leaves acting on `context`, which must outlive the trees built. With `context`
+/// null the nodes can be built (to validate or render a tree file) but throw bt::LogicError when ticked.
+void registerWipingNodes(bt::Factory& factory, WipingContext* context);
 
 }  // namespace tasks::wiping
