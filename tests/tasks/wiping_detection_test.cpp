@@ -3,6 +3,7 @@
 // (camera + detection) on the committed tabletop world.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/world.hpp"
@@ -147,4 +148,49 @@ TEST_CASE("camera and detection find the 24 scattered parts of the tabletop worl
     for (const auto& m : s.matches)
       if (m.part >= 0) CHECK(m.error_m < 0.005);
   }
+}
+
+TEST_CASE("detection tells bare table from a spot a part or an occluder covers", "[wiping][detection]") {
+  // A part at (0.45, 0) and, at (0.55, 0), a 5 cm square 10 cm above the table (an arm link, say).
+  PartDetector detector(DetectionSpec{});
+  detector.detect(syntheticImage(0.0, {{0.45, 0.0, 0.015, 0.015}, {0.55, 0.0, 0.05, 0.10}}), {});
+  CHECK(detector.showsTableAt({0.50, 0.05, 0.0075}));
+  CHECK_FALSE(detector.showsTableAt({0.45, 0.0, 0.0075}));
+  CHECK_FALSE(detector.showsTableAt({0.55, 0.0, 0.0075}));
+  CHECK_FALSE(detector.showsTableAt({2.0, 0.0, 0.0075}));  // out of view
+}
+
+TEST_CASE("perception keeps a part the hovering pad hides, and does not double it once it is seen again", "[wiping][detection]") {
+  const sim::WorldSpec spec = sim::loadWorldSpec(wiping_test::sourcePath("worlds/tabletop.json"));
+  SceneGeometry scene;
+  scene.part_size_m = spec.parts->size_m.x();
+  PerceptionSpec remembering;
+  remembering.detection.part_size_m = scene.part_size_m;
+  PerceptionSpec forgetting = remembering;
+  forgetting.remember_hidden_parts = false;
+  sim::World world(spec, 1);
+  PartPerception with(remembering, spec, scene), without(forgetting, spec, scene);
+  REQUIRE(with.update(world));
+  REQUIRE(without.update(world));
+  REQUIRE(with.parts_m().size() == 24);
+  const Eigen::Vector3d hidden = world.evaluationTruth().part_positions[0];
+  const auto near = [&](const std::vector<Eigen::Vector3d>& parts) {
+    return std::any_of(parts.begin(), parts.end(), [&](const Eigen::Vector3d& p) { return (p - hidden).head<2>().norm() < 0.005; });
+  };
+  // The pad 3 cm above that part: the camera no longer sees it.
+  const Eigen::Isometry3d start = world.flangePose();
+  Eigen::Isometry3d hover = start;
+  hover.translation() = hidden + Eigen::Vector3d(0, 0, 0.5 * scene.part_size_m + 0.03 + spec.tool.size_m.z());
+  world.resetFlange(hover);
+  REQUIRE(with.update(world));
+  REQUIRE(without.update(world));
+  CHECK_FALSE(near(without.parts_m()));
+  CHECK(near(with.parts_m()));
+  CHECK(with.parts_m().size() == 24);
+  CHECK(with.stats().remembered >= 1);
+  // Move the pad away: the part is seen again, once.
+  world.resetFlange(start);
+  REQUIRE(with.update(world));
+  CHECK(with.parts_m().size() == 24);
+  CHECK(near(with.parts_m()));
 }

@@ -17,7 +17,9 @@ double median(std::vector<double>& values) {
 // Points at least this share of a blob's highest point above the table are its top.
 constexpr double kTopShare = 0.7;
 
-bool onRobot(const std::vector<RobotBox>& robot, double margin_m, const Eigen::Vector3d& p) {
+}  // namespace
+
+bool insideRobot(const std::vector<RobotBox>& robot, double margin_m, const Eigen::Vector3d& p) {
   for (const RobotBox& box : robot) {
     const Eigen::Vector3d local = box.pose.inverse() * p;
     if (((local.cwiseAbs() - 0.5 * box.size_m).array() <= margin_m).all()) return true;
@@ -25,7 +27,22 @@ bool onRobot(const std::vector<RobotBox>& robot, double margin_m, const Eigen::V
   return false;
 }
 
-}  // namespace
+bool PartDetector::showsTableAt(const Eigen::Vector3d& position_m) const {
+  if (frame_.plane.inliers < 3) return false;
+  const Eigen::Vector3d top = position_m + frame_.plane.normal * (0.5 * spec_.part_size_m);
+  const Eigen::Vector3d in_camera = camera_pose_.inverse() * top;
+  if (in_camera.z() <= 0) return false;
+  const Eigen::Vector2d uv = intrinsics_.project(in_camera);
+  const int u0 = static_cast<int>(std::floor(uv.x())), v0 = static_cast<int>(std::floor(uv.y()));
+  int table = 0;
+  for (int v = v0 - 1; v <= v0 + 1; ++v)
+    for (int u = u0 - 1; u <= u0 + 1; ++u) {
+      if (u < 0 || v < 0 || u >= intrinsics_.width_px || v >= intrinsics_.height_px) continue;
+      const std::size_t i = static_cast<std::size_t>(v) * intrinsics_.width_px + u;
+      if (has_point_[i] && std::abs(frame_.plane.height_m(points_[i])) < spec_.min_height_m) ++table;
+    }
+  return table >= 5;
+}
 
 const DetectionFrame& PartDetector::detect(const sim::DepthImage& image, const std::vector<RobotBox>& robot) {
   const sim::PinholeIntrinsics& k = image.intrinsics;
@@ -36,6 +53,8 @@ const DetectionFrame& PartDetector::detect(const sim::DepthImage& image, const s
   label_.assign(n, -1);
   frame_.frame = image.frame;
   frame_.stamp_s = image.stamp_s;
+  intrinsics_ = k;
+  camera_pose_ = image.camera_pose;
   frame_.parts.clear();
   for (int v = 0; v < k.height_px; ++v)
     for (int u = 0; u < k.width_px; ++u) {
@@ -54,7 +73,7 @@ const DetectionFrame& PartDetector::detect(const sim::DepthImage& image, const s
     if (!has_point_[i]) continue;
     const double h = frame_.plane.height_m(points_[i]);
     marked_[i] = h >= spec_.min_height_m && h <= spec_.max_height_m &&
-                 !onRobot(robot, spec_.self_filter_margin_m, points_[i]);
+                 !insideRobot(robot, spec_.self_filter_margin_m, points_[i]);
   }
 
   const double part_area = spec_.part_size_m * spec_.part_size_m;

@@ -52,12 +52,26 @@ bool PartPerception::update(const sim::World& world) {
   // The robot knows where its own pad and flange are (its kinematics): their points are not parts.
   robot_ = robotBoxes(world_, world.flangePose());
   const DetectionFrame& frame = detector_.detect(*image, robot_);
+  previous_m_.swap(parts_m_);
   parts_m_.clear();
   for (const auto& p : frame.parts) parts_m_.push_back(p.position_m);
+  long long remembered = 0;
+  if (spec_.remember_hidden_parts && frame.frame > 0) {
+    const double gate_m = 2.0 * spec_.detection.part_size_m;
+    for (const Eigen::Vector3d& q : previous_m_) {
+      const bool detected = std::any_of(frame.parts.begin(), frame.parts.end(), [&](const DetectedPart& p) {
+        return (p.position_m - q).head<2>().norm() < gate_m;
+      });
+      if (detected || insideRobot(robot_, 0.0, q) || detector_.showsTableAt(q)) continue;
+      parts_m_.push_back(q);
+      ++remembered;
+    }
+  }
 
   // Metrics: the real truth, beside the detections, never fed back.
   score_ = scoreDetections(frame, world.evaluationTruth().part_positions, *image, scene_, spec_.match_gate_m);
   stats_.add(score_);
+  stats_.remembered += remembered;
   if (layout_.frames == 0) layout_.add(score_);
   stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return true;

@@ -27,6 +27,7 @@ common::Json detectionJson(const DetectionStats& d) {
           {"missed", d.missed},
           {"false_blobs", d.false_blobs},
           {"occluded", d.occluded},
+          {"remembered", d.remembered},
           {"recall", d.recall()},
           {"false_blobs_per_frame", d.falsePerFrame()},
           {"median_error_m", d.errorQuantile_m(0.5)},

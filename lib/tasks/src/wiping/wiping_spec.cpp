@@ -79,6 +79,7 @@ PerceptionSpec parsePerception(const common::JsonReader& r) {
   d.min_pixels = static_cast<int>(r.integerInRange("min_pixels", 1, 100000, d.min_pixels));
   d.self_filter_margin_m = r.inRange("self_filter_margin_m", 0.0, 0.2, d.self_filter_margin_m);
   p.match_gate_m = r.inRange("match_gate_m", 1e-4, 0.5, p.match_gate_m);
+  p.remember_hidden_parts = r.boolean("remember_hidden_parts", p.remember_hidden_parts);
   r.finish();
   return p;
 }

@@ -56,6 +56,9 @@ struct DetectionFrame {
   std::vector<DetectedPart> parts;
 };
 
+/// Whether p lies inside one of the robot's boxes grown by margin_m.
+bool insideRobot(const std::vector<RobotBox>& robot, double margin_m, const Eigen::Vector3d& p);
+
 /// Keeps its buffers between frames (no allocation once they have grown).
 class PartDetector {
  public:
@@ -63,6 +66,10 @@ class PartDetector {
   const DetectionFrame& detect(const sim::DepthImage& image, const std::vector<RobotBox>& robot);
   const DetectionFrame& last() const noexcept { return frame_; }
   const DetectionSpec& spec() const noexcept { return spec_; }
+  /// Whether the last image shows bare table where a part centred at position_m would be: most of the 3×3
+  /// pixels around the projection of its top return a point within min_height_m of the plane. False when
+  /// something covers the spot (the pad, the arm, a pile), the pixels dropped out or the spot is out of view.
+  bool showsTableAt(const Eigen::Vector3d& position_m) const;
 
  private:
   void fitPlane();
@@ -70,6 +77,8 @@ class PartDetector {
 
   DetectionSpec spec_;
   DetectionFrame frame_;
+  sim::PinholeIntrinsics intrinsics_;
+  Eigen::Isometry3d camera_pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> points_;  ///< per pixel (valid where has_point_)
   std::vector<unsigned char> has_point_, marked_;
   std::vector<int> label_, stack_;

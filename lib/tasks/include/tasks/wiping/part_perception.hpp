@@ -3,6 +3,11 @@
 // the robot's own pad and flange masked from its known pose) and hands their positions to the tree; then,
 // for metrics only, it scores the frame against the simulator's truth (scoreDetections). With
 // PerceptionSource::oracle the tree gets the truth itself (an upper bound, labelled as such).
+//
+// With remember_hidden_parts, a part perceived in the last frame that no detection now lies near (within
+// two part sizes: a pushed part moves about one per frame) is kept where it was unless the image shows bare
+// table there or the robot's own pad or flange now fills that spot (two solids cannot overlap). So a part the
+// hovering arm or pad hides is not forgotten, and TableClean cannot pass because the robot stands in the view.
 #include <Eigen/Core>
 #include <vector>
 
@@ -17,6 +22,7 @@ namespace tasks::wiping {
 struct DetectionStats {
   void add(const FrameScore& score);
   long long frames = 0, visible = 0, matched = 0, missed = 0, false_blobs = 0, occluded = 0;
+  long long remembered = 0;      ///< hidden parts carried over from earlier frames, summed over frames
   std::vector<double> errors_m;  ///< per matched detection
   double wall_s = 0;             ///< spent detecting and scoring
   double recall() const { return visible > 0 ? static_cast<double>(matched) / static_cast<double>(visible) : 1.0; }
@@ -48,7 +54,7 @@ class PartPerception {
   sim::WorldSpec world_;
   PartDetector detector_;
   long long last_frame_ = -1;
-  std::vector<Eigen::Vector3d> parts_m_;
+  std::vector<Eigen::Vector3d> parts_m_, previous_m_;
   std::vector<RobotBox> robot_;
   FrameScore score_;
   DetectionStats stats_, layout_;

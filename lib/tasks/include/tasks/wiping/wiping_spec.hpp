@@ -78,6 +78,9 @@ struct PerceptionSpec {
   PerceptionSource source = PerceptionSource::camera;
   DetectionSpec detection;      ///< part_size_m comes from the world's parts
   double match_gate_m = 0.015;  ///< scoring: a detection farther than this from every true part is false
+  /// Object permanence: a part perceived before and not detected now is kept where it was while the image
+  /// cannot see that spot (see PartPerception).
+  bool remember_hidden_parts = true;
 };
 
 struct WipingExperimentSpec {
