@@ -98,3 +98,8 @@ add_test(NAME "foundation: installed libraries work through find_package"
           -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/consumer-scratch "-DLINK_FLAGS=${consumer_link_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
 set_tests_properties("foundation: installed libraries work through find_package" PROPERTIES LABELS foundation)
+
+# The project's files cite only the project's own documents (docs/architecture.md and the READMEs).
+add_test(NAME "foundation: no file cites a document outside the repository"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone/check.cmake)
+set_tests_properties("foundation: no file cites a document outside the repository" PROPERTIES LABELS foundation)

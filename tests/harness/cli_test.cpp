@@ -1,4 +1,4 @@
-// The CLI contract of DESIGN.md: every subcommand exists, documents itself, and bad input exits 2 on one line.
+// The CLI contract (docs/architecture.md): every subcommand exists, documents itself, bad input exits 2 on one line.
 #include <catch2/catch.hpp>
 
 #include "support/run_command.hpp"

@@ -99,7 +99,7 @@ void World::Impl::applyControl() {
                      [&](const Eigen::Vector3d& f, const Eigen::Vector3d& t) { addAtPoint(f, t, origin); });
 
   // Applied as a velocity change of the flange: a torque given to Bullet through applyTorque is lost
-  // in its friction setup (DESIGN.md), a velocity change is not. The joint passes it on to the tool.
+  // in its friction setup (docs/architecture.md), a velocity change is not. The joint passes it on to the tool.
   const Eigen::Vector3d lin_impulse = impedance.linear_n_s + dt * force;
   const Eigen::Vector3d ang_impulse =
       impedance.angular_nm_s + (origin - c_flange).cross(impedance.linear_n_s) + dt * torque;

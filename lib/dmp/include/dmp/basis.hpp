@@ -1,5 +1,5 @@
 #pragma once
-// Gaussian basis functions of the phase s (paper eq. 5, with s in place of x; DESIGN.md):
+// Gaussian basis functions of the phase s (paper eq. 5, with s in place of x; docs/architecture.md):
 //   psi_i(s) = exp(-h_i (s - c_i)^2),   phi_i(s) = psi_i(s) / sum_j psi_j(s).
 // Centers are evenly spaced in time, c_i = exp(-alpha * i / (N - 1)), so they are geometric in phase.
 // Widths come from the spacing: h_i = -ln(overlap) / (c_{i+1} - c_i)^2, i.e. psi_i falls to `overlap`

@@ -1,6 +1,6 @@
 #pragma once
 // Demonstrations: CSV in, smoothed positions and their first two derivatives out.
-// CSV (DESIGN.md): a header row whose first column is `t` (s), then one column per dimension (m); any
+// CSV (docs/architecture.md): a header row whose first column is `t` (s), then one column per dimension (m); any
 // sample rate. Non-uniform time is resampled (linearly) onto a uniform grid with the same sample count.
 // Derivatives come from a Savitzky-Golay filter (local least-squares polynomial, degree 3 by default,
 // window in seconds): noise-robust, unlike raw finite differences. Windows at the ends are shifted
