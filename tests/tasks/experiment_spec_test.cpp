@@ -31,6 +31,19 @@ TEST_CASE("set overrides reach the experiment and under world the world file") {
   CHECK(spec.experiment_document.at("policy").at("type") == "random");
 }
 
+TEST_CASE("world_overrides in the experiment apply to its world before --set does") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(dir, R"(, "world_overrides": ["contact.model=hunt_crossley", "dt_s=0.0005"])");
+  const auto spec = tasks::loadExperimentSpec(path);
+  CHECK(spec.world_document.at("contact").at("model") == "hunt_crossley");
+  CHECK(spec.world_document.at("dt_s") == 0.0005);
+  CHECK(tasks::loadExperimentSpec(path, {"world.dt_s=0.002"}).world_document.at("dt_s") == 0.002);
+  // Changing the world file keeps the experiment's overrides on the new file.
+  dir.write("world2.json", R"({"kind": "world", "contact": {"model": "rigid"}, "dt_s": 0.001})");
+  const auto moved = tasks::loadExperimentSpec(path, {"world=world2.json"});
+  CHECK(moved.world_document.at("contact").at("model") == "hunt_crossley");
+}
+
 TEST_CASE("bad experiment input names the file and the key") {
   test_support::TempDir dir;
   const auto expect = [&](const std::string& extra, const std::vector<std::string>& sets, const std::string& what) {
@@ -52,6 +65,9 @@ TEST_CASE("bad experiment input names the file and the key") {
   expect("", {"trials.max_attempts=0"}, "trials.max_attempts");
   expect("", {"nosuch.key=1"}, "--set");
   expect("", {"tree=missing.xml"}, "tree");
+  expect(R"(, "world_overrides": ["dt_s"])", {}, "world_overrides");
+  expect(R"(, "world_overrides": "dt_s=1")", {}, "world_overrides");
+  expect(R"(, "world_overrides": ["nosuch.key=1"])", {}, "world_overrides");
 }
 
 TEST_CASE("a sweep expands into the product of its axes in file order") {

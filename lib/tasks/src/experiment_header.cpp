@@ -17,6 +17,19 @@ void loadWorld(ExperimentSource& source) {
   source.world = common::readJsonFile(source.world_path);
 }
 
+// The experiment's own "world_overrides" (["robot=robots/cobot6.json", ...]): one world file serves the
+// flange and the arm variants of an experiment, as `--set world.…` would, but recorded in the file.
+void applyWorldOverrides(ExperimentSource& source) {
+  const auto it = source.experiment.find("world_overrides");
+  if (it == source.experiment.end()) return;
+  const common::JsonReader r(source.experiment, source.path);
+  for (const auto& a : r.strings("world_overrides")) {
+    if (a.find('=') == std::string::npos)
+      throw r.error("world_overrides", "expected \"key.path=value\" entries, found '" + a + "'");
+    common::applyOverride(source.world, a, source.path + " (world_overrides)");
+  }
+}
+
 // Experiment-level assignments first (one of them may change the world file), then the world's own.
 void applyAssignments(ExperimentSource& source, const std::vector<std::string>& assignments,
                       const std::string& origin, bool world_loaded) {
@@ -26,7 +39,10 @@ void applyAssignments(ExperimentSource& source, const std::vector<std::string>& 
     common::applyOverride(source.experiment, a, origin);
     world_changed = world_changed || a.rfind("world=", 0) == 0;
   }
-  if (!world_loaded || world_changed) loadWorld(source);
+  if (!world_loaded || world_changed) {
+    loadWorld(source);
+    applyWorldOverrides(source);
+  }
   for (const auto& a : assignments)
     if (isWorldAssignment(a)) common::applyOverride(source.world, a.substr(6), origin + " (world)");
 }
@@ -62,6 +78,7 @@ ExperimentHeader parseExperimentHeader(const common::JsonReader& r, const Experi
   h.description = r.string("description", "");
   h.task = r.string("task");
   r.string("world");  // resolved by loadExperimentSource
+  if (r.has("world_overrides")) r.strings("world_overrides");  // applied by loadExperimentSource
   h.world_path = source.world_path;
   if (rules.tree) h.tree_path = existingFile(r, source.path, "tree");
   if (!rules.skill_roles.empty()) {

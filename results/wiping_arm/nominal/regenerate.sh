@@ -1,6 +1,6 @@
 # The commands that made this folder; scripts/regenerate-results runs them from the repository root with
 # $HARNESS (the binary) and $OUT (a scratch folder that then replaces this one).
-# The wiping experiment nominal on the 7-DoF URDF arm (worlds/robots/arm7.json) instead of the free flange.
+# The wiping experiment nominal on the 7-DoF URDF arm (experiments/wiping/nominal_arm.json: worlds/robots/arm7.json) instead of the free flange.
 # fast
-"$HARNESS" run experiments/wiping/nominal.json --set world.robot=robots/arm7.json --out "$OUT" --quiet
+"$HARNESS" run experiments/wiping/nominal_arm.json --out "$OUT" --quiet
 "$HARNESS" plot "$OUT" >/dev/null
