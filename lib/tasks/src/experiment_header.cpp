@@ -23,11 +23,8 @@ void applyWorldOverrides(ExperimentSource& source) {
   const auto it = source.experiment.find("world_overrides");
   if (it == source.experiment.end()) return;
   const common::JsonReader r(source.experiment, source.path);
-  for (const auto& a : r.strings("world_overrides")) {
-    if (a.find('=') == std::string::npos)
-      throw r.error("world_overrides", "expected \"key.path=value\" entries, found '" + a + "'");
+  for (const auto& a : r.strings("world_overrides"))
     common::applyOverride(source.world, a, source.path + " (world_overrides)");
-  }
 }
 
 // Experiment-level assignments first (one of them may change the world file), then the world's own.
