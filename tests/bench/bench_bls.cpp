@@ -2,9 +2,8 @@
 // <= 1 ms at ~1100 nodes and >= 20x faster than the refit it replaces.
 #include <benchmark/benchmark.h>
 
-#include <random>
-
 #include "bls/broad_learning_system.hpp"
+#include "common/random.hpp"
 
 namespace {
 
@@ -13,11 +12,10 @@ struct Data {
 };
 
 Data wrenchData(Eigen::Index n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
+  common::Random rng(seed);
   Data d{Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 2)};
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (int j = 0; j < 6; ++j) d.X(i, j) = (j < 3 ? 20.0 : 2.0) * g(rng);
+    for (int j = 0; j < 6; ++j) d.X(i, j) = (j < 3 ? 20.0 : 2.0) * rng.normal(0.0, 1.0);
     d.Y(i, 0) = std::tanh(d.X(i, 0) / 20.0) + 0.1 * d.X(i, 4);
     d.Y(i, 1) = std::sin(d.X(i, 1) / 20.0) * d.X(i, 3) / 2.0;
   }

@@ -4,8 +4,7 @@
 // Targets (issue 3): <= 100 ns per RK4 step, lwr fit <= 1 ms, ceres fit <= 50 ms.
 #include <benchmark/benchmark.h>
 
-#include <random>
-
+#include "common/random.hpp"
 #include "dmp/dmp.hpp"
 
 namespace {
@@ -20,10 +19,9 @@ dmp::Demo arcDemo(int samples, double noise_m = 0) {
   demo.columns = {"x", "y", "z"};
   demo.t_s = Eigen::VectorXd::LinSpaced(samples, 0.0, 2.0);
   demo.position = dmp::minimumJerk(Eigen::Vector4d(0, 0.6, 1.4, 2.0), knots, demo.t_s);
-  std::mt19937_64 rng(1);
-  std::normal_distribution<double> g(0, noise_m > 0 ? noise_m : 1);
+  common::Random rng(1);
   if (noise_m > 0)
-    for (Eigen::Index i = 0; i < demo.position.size(); ++i) demo.position.data()[i] += g(rng);
+    for (Eigen::Index i = 0; i < demo.position.size(); ++i) demo.position.data()[i] += rng.normal(0.0, noise_m);
   return demo;
 }
 

@@ -3,9 +3,10 @@
 
 #include "bls/broad_learning_system.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 
 TEST_CASE("BLS learns a nonlinear 6 to 2 map and keeps it over 2000 one-sample updates") {
-  std::mt19937_64 rng(51);
+  common::Random rng(51);
   const bls_test::Dataset test = bls_test::nonlinearMap(1000, 0.0, rng);  // noise-free truth
   const bls_test::Dataset train = bls_test::nonlinearMap(2500, 0.05, rng);
   for (const auto update : {bls::UpdateMethod::recursive_ridge, bls::UpdateMethod::greville}) {
@@ -31,7 +32,7 @@ TEST_CASE("BLS learns a nonlinear 6 to 2 map and keeps it over 2000 one-sample u
 
 TEST_CASE("BLS from a few samples in the wide case beats the mean and improves online") {
   // The peg-ring regime: 12 initial samples, 310 nodes, then one sample at a time.
-  std::mt19937_64 rng(52);
+  common::Random rng(52);
   const bls_test::Dataset test = bls_test::nonlinearMap(1000, 0.0, rng);
   const bls_test::Dataset train = bls_test::nonlinearMap(312, 0.05, rng);
   bls::BroadLearningSystem model{bls::Config{}};

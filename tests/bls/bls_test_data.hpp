@@ -3,15 +3,15 @@
 // with wrench-like inputs (forces ~20 N, torques ~2 N·m) and noisy targets.
 #include <Eigen/Dense>
 #include <cmath>
-#include <random>
+
+#include "common/random.hpp"
 
 namespace bls_test {
 
-inline Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
+inline Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, common::Random& rng) {
   Eigen::MatrixXd M(rows, cols);
   for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = n(rng);
+    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = rng.normal(0.0, 1.0);
   return M;
 }
 
@@ -22,15 +22,13 @@ struct Dataset {
 
 /// y1 = sin(2 u1) + 0.5 u2 u3,  y2 = tanh(u4 - u5) + 0.3 u6^2,  u ~ U[-1, 1]^6,
 /// x = (20 u1, 20 u2, 20 u3, 2 u4, 2 u5, 2 u6), targets plus N(0, noise^2).
-inline Dataset nonlinearMap(Eigen::Index n, double noise, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> e(0.0, 1.0);
+inline Dataset nonlinearMap(Eigen::Index n, double noise, common::Random& rng) {
   Dataset d{Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 2)};
   for (Eigen::Index i = 0; i < n; ++i) {
     double v[6];
-    for (double& x : v) x = u(rng);
-    d.Y(i, 0) = std::sin(2.0 * v[0]) + 0.5 * v[1] * v[2] + noise * e(rng);
-    d.Y(i, 1) = std::tanh(v[3] - v[4]) + 0.3 * v[5] * v[5] + noise * e(rng);
+    for (double& x : v) x = rng.uniform(-1.0, 1.0);
+    d.Y(i, 0) = std::sin(2.0 * v[0]) + 0.5 * v[1] * v[2] + noise * rng.normal(0.0, 1.0);
+    d.Y(i, 1) = std::tanh(v[3] - v[4]) + 0.3 * v[5] * v[5] + noise * rng.normal(0.0, 1.0);
     for (int j = 0; j < 3; ++j) {
       d.X(i, j) = 20.0 * v[j];
       d.X(i, j + 3) = 2.0 * v[j + 3];

@@ -4,6 +4,7 @@
 
 #include "bls/broad_learning_system.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 #include "penrose.hpp"
 
 namespace {
@@ -34,7 +35,7 @@ Eigen::MatrixXd ridge(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Y, double
 }  // namespace
 
 TEST_CASE("greville with lambda to zero equals the batch pseudo-inverse solution tall and wide") {
-  std::mt19937_64 rng(31);
+  common::Random rng(31);
   const bls_test::Dataset data = bls_test::nonlinearMap(300, 0.05, rng);
   for (const bool wide : {false, true}) {
     const Eigen::Index n0 = wide ? 12 : 200, n = wide ? 30 : 300;  // k = 40 nodes
@@ -55,7 +56,7 @@ TEST_CASE("greville with lambda to zero equals the batch pseudo-inverse solution
 TEST_CASE("greville gap to batch ridge grows with lambda") {
   // Measured in prediction space on the training samples: BLS features are ill conditioned (sigma_min/sigma_max
   // ~ 5e-6 here), so weight-space gaps are dominated by the weakest directions, which predictions barely see.
-  std::mt19937_64 rng(32);
+  common::Random rng(32);
   const bls_test::Dataset data = bls_test::nonlinearMap(300, 0.05, rng);
   std::vector<double> gaps;
   for (const double lambda : {1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0}) {
@@ -78,7 +79,7 @@ TEST_CASE("greville gap to batch ridge grows with lambda") {
 TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
   // Greville's accuracy degrades with kappa(A)^2, and BLS enhancement nodes at shrink 0.8 are nearly collinear;
   // a small widening (22 -> 30 nodes) keeps kappa ~1e4 so the check is about the algebra.
-  std::mt19937_64 rng(33);
+  common::Random rng(33);
   const bls_test::Dataset data = bls_test::nonlinearMap(120, 0.05, rng);
   bls::Config config = grevilleConfig(0.0);
   config.enhancement_nodes = 15;
@@ -98,7 +99,7 @@ TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
 
 TEST_CASE("duplicated new samples keep both update methods finite and the pseudo-inverse exact") {
   // The peg-ring labels repeat: the same wrench can come back with a different correction.
-  std::mt19937_64 rng(34);
+  common::Random rng(34);
   const bls_test::Dataset data = bls_test::nonlinearMap(40, 0.05, rng);
   for (const auto update : {bls::UpdateMethod::greville, bls::UpdateMethod::recursive_ridge}) {
     bls::Config config = grevilleConfig(1e-2);

@@ -1,8 +1,10 @@
 // Greville's row and column updates of the pseudo-inverse (paper eq. 17-20) against batch decompositions.
+#include "bls/greville.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "bls/greville.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 #include "penrose.hpp"
 
 namespace {
@@ -32,7 +34,7 @@ Eigen::MatrixXd codPinv(const Eigen::MatrixXd& A) {
 }  // namespace
 
 TEST_CASE("greville row updates give the Moore-Penrose inverse in tall and wide cases") {
-  std::mt19937_64 rng(21);
+  common::Random rng(21);
   for (const auto& shape : {std::pair<int, int>{80, 25}, std::pair<int, int>{12, 40}}) {
     const Eigen::MatrixXd A = bls_test::gaussian(shape.first, shape.second, rng);
     const Eigen::MatrixXd Y = bls_test::gaussian(shape.first, 2, rng);
@@ -47,7 +49,7 @@ TEST_CASE("greville row updates give the Moore-Penrose inverse in tall and wide 
 }
 
 TEST_CASE("greville keeps duplicated collinear and zero rows finite and exact") {
-  std::mt19937_64 rng(22);
+  common::Random rng(22);
   const Eigen::MatrixXd basis = bls_test::gaussian(3, 10, rng);  // rank 3 row space
   Eigen::MatrixXd A(9, 10);
   A.row(0) = basis.row(0);
@@ -71,7 +73,7 @@ TEST_CASE("greville keeps duplicated collinear and zero rows finite and exact") 
 }
 
 TEST_CASE("greville takes the in-span branch by tolerance not by exact zero") {
-  std::mt19937_64 rng(23);
+  common::Random rng(23);
   const Eigen::MatrixXd A = bls_test::gaussian(30, 8, rng);  // full column rank: every later row is in span
   const Eigen::MatrixXd Y = bls_test::gaussian(30, 1, rng);
   // After 8 rows, c = a - d^T A is rounding noise (~1e-16 |a|), never exactly zero: an `== 0` test would take
@@ -83,7 +85,7 @@ TEST_CASE("greville takes the in-span branch by tolerance not by exact zero") {
 }
 
 TEST_CASE("greville column updates match the pseudo-inverse of the widened matrix") {
-  std::mt19937_64 rng(24);
+  common::Random rng(24);
   const Eigen::MatrixXd A = bls_test::gaussian(40, 10, rng);
   const Eigen::MatrixXd Y = bls_test::gaussian(40, 2, rng);
   Eigen::MatrixXd H = bls_test::gaussian(40, 5, rng);

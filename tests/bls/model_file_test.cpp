@@ -5,6 +5,7 @@
 #include "bls/broad_learning_system.hpp"
 #include "bls_test_data.hpp"
 #include "common/input_error.hpp"
+#include "common/random.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -21,7 +22,7 @@ bls::Config smallConfig(bls::UpdateMethod update) {
 }  // namespace
 
 TEST_CASE("the training-time A is reproduced exactly from the stored model") {
-  std::mt19937_64 rng(41);
+  common::Random rng(41);
   const bls_test::Dataset data = bls_test::nonlinearMap(60, 0.05, rng);
   bls::BroadLearningSystem model(smallConfig(bls::UpdateMethod::greville));
   model.fit(data.X.topRows(40), data.Y.topRows(40));
@@ -41,7 +42,7 @@ TEST_CASE("the training-time A is reproduced exactly from the stored model") {
 }
 
 TEST_CASE("the same seed gives the same model and another seed another") {
-  std::mt19937_64 rng(42);
+  common::Random rng(42);
   const bls_test::Dataset data = bls_test::nonlinearMap(30, 0.05, rng);
   const auto fitted = [&](std::uint64_t seed) {
     bls::Config c = smallConfig(bls::UpdateMethod::recursive_ridge);
@@ -59,7 +60,7 @@ TEST_CASE("the same seed gives the same model and another seed another") {
 }
 
 TEST_CASE("save and load round-trip predictions and further learning bit for bit") {
-  std::mt19937_64 rng(43);
+  common::Random rng(43);
   const bls_test::Dataset data = bls_test::nonlinearMap(80, 0.05, rng);
   for (const auto update : {bls::UpdateMethod::greville, bls::UpdateMethod::recursive_ridge}) {
     bls::BroadLearningSystem model(smallConfig(update));
@@ -82,7 +83,7 @@ TEST_CASE("save and load round-trip predictions and further learning bit for bit
 }
 
 TEST_CASE("bad model files fail with the file and key named") {
-  std::mt19937_64 rng(44);
+  common::Random rng(44);
   const bls_test::Dataset data = bls_test::nonlinearMap(20, 0.05, rng);
   bls::BroadLearningSystem model(smallConfig(bls::UpdateMethod::recursive_ridge));
   model.fit(data.X, data.Y);

@@ -1,12 +1,14 @@
 // The recursive ridge (block RLS) update against a batch ridge solve of all the data.
+#include "bls/recursive_ridge.hpp"
+
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "bls/broad_learning_system.hpp"
-#include "bls/recursive_ridge.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 
 namespace {
 
@@ -23,7 +25,7 @@ TEST_CASE("recursive ridge after chunks 1 7 100 in every order equals batch ridg
   // A Gaussian A (N0 = 200 x k = 60) is well conditioned, so a 1e-9 agreement tests the algebra, not the data.
   for (const double lambda : {1e-8, 1e-2}) {
     for (const bool wide_start : {false, true}) {
-      std::mt19937_64 rng(11);
+      common::Random rng(11);
       const Eigen::Index k = 60, n0 = wide_start ? 20 : 200;
       const Eigen::MatrixXd A = bls_test::gaussian(n0 + 108, k, rng);
       const Eigen::MatrixXd Y = bls_test::gaussian(n0 + 108, 2, rng);
@@ -59,7 +61,7 @@ TEST_CASE("recursive ridge after chunks 1 7 100 in every order equals batch ridg
 }
 
 TEST_CASE("recursive ridge BLS addSamples equals a batch ridge refit on the stored features") {
-  std::mt19937_64 rng(5);
+  common::Random rng(5);
   const bls_test::Dataset data = bls_test::nonlinearMap(320, 0.05, rng);
   for (const double lambda : {1e-8, 1e-2}) {
     bls::Config config;
@@ -92,7 +94,7 @@ TEST_CASE("recursive ridge BLS addSamples equals a batch ridge refit on the stor
 }
 
 TEST_CASE("recursive ridge new enhancement nodes equal a batch ridge on the widened features") {
-  std::mt19937_64 rng(6);
+  common::Random rng(6);
   const bls_test::Dataset data = bls_test::nonlinearMap(150, 0.05, rng);
   bls::Config config;
   config.feature_windows = 3;

@@ -1,14 +1,16 @@
 // The ADMM lasso against its optimality conditions, and the z-score normalizer.
+#include "bls/sparse_autoencoder.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "bls/normalizer.hpp"
-#include "bls/sparse_autoencoder.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 
 TEST_CASE("ADMM lasso meets the lasso optimality conditions") {
   // x minimizes 0.5 |A x - b|^2 + mu |x|_1 iff g = A^T (A x - b) satisfies g_i = -mu sign(x_i) where x_i != 0
   // and |g_i| <= mu where x_i = 0.
-  std::mt19937_64 rng(61);
+  common::Random rng(61);
   const Eigen::MatrixXd A = bls_test::gaussian(40, 15, rng);
   const Eigen::MatrixXd B = bls_test::gaussian(40, 3, rng);
   const double mu = 2.0;
@@ -31,7 +33,7 @@ TEST_CASE("ADMM lasso meets the lasso optimality conditions") {
 }
 
 TEST_CASE("z-score normalizer maps training inputs to zero mean and unit variance") {
-  std::mt19937_64 rng(62);
+  common::Random rng(62);
   Eigen::MatrixXd X = bls_test::gaussian(50, 4, rng);
   X.col(0) = X.col(0) * 30.0 + Eigen::VectorXd::Constant(50, 5.0);  // newtons next to newton-metres
   X.col(3).setConstant(2.5);                                        // a constant input

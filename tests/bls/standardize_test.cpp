@@ -4,6 +4,7 @@
 
 #include "bls/broad_learning_system.hpp"
 #include "bls_test_data.hpp"
+#include "common/random.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ Eigen::MatrixXd affine(const Eigen::MatrixXd& X, const Eigen::RowVectorXd& a, co
 }  // namespace
 
 TEST_CASE("standardized inputs make predictions invariant to each input's unit and offset") {
-  std::mt19937_64 rng(61);
+  common::Random rng(61);
   const bls_test::Dataset train = bls_test::nonlinearMap(300, 0.05, rng);
   const bls_test::Dataset query = bls_test::nonlinearMap(200, 0.0, rng);
   Eigen::RowVectorXd a(6), b(6);
@@ -43,7 +44,7 @@ TEST_CASE("standardized inputs make predictions invariant to each input's unit a
 }
 
 TEST_CASE("without standardization the model equals a standardized one fed pre-standardized inputs") {
-  std::mt19937_64 rng(62);
+  common::Random rng(62);
   const bls_test::Dataset train = bls_test::nonlinearMap(300, 0.05, rng);
   const bls_test::Dataset query = bls_test::nonlinearMap(200, 0.0, rng);
   const bls::ZScore z = bls::ZScore::fit(train.X);

@@ -1,9 +1,8 @@
 // Ports: typed literals, {key} references, type checks at creation, SubTree remapping.
 #include <catch2/catch.hpp>
 
-#include <random>
-
 #include "common/input_error.hpp"
+#include "common/random.hpp"
 #include "scripted_nodes.hpp"
 
 using bt::Status;
@@ -74,15 +73,13 @@ std::string print17(double v) { return bt::Convert<double>::print(v); }
 
 TEST_CASE("Literal ports convert double int bool string and Eigen vectors exactly") {
   const bt::Factory factory = makeFactory();
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1e3, 1e3);
-  std::uniform_int_distribution<int> ui(-100000, 100000);
+  common::Random rng(7);
   for (int trial = 0; trial < 50; ++trial) {
-    const double d = u(rng);
-    const int i = ui(rng);
+    const double d = rng.uniform(-1e3, 1e3);
+    const int i = static_cast<int>(rng.uniformInt(-100000, 100000));
     const bool b = trial % 2 == 0;
-    const Eigen::Vector2d v2(u(rng), u(rng));
-    const Eigen::Vector3d v3(u(rng), u(rng), u(rng));
+    const Eigen::Vector2d v2(rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3));
+    const Eigen::Vector3d v3(rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3));
     const std::string xml = bt_test::xmlTree("<Reader d=\"" + print17(d) + "\" i=\"" + std::to_string(i) + "\" b=\"" +
                                              (b ? "true" : "false") + "\" s=\"peg ring\" v2=\"" + print17(v2.x()) +
                                              ";" + print17(v2.y()) + "\" v3=\"" + print17(v3.x()) + ";" +

@@ -2,12 +2,11 @@
 // common::Json (sorted keys) forgets.
 #include "common/json_key_order.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <random>
-
 #include "common/input_error.hpp"
+#include "common/random.hpp"
 #include "support/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
@@ -15,9 +14,9 @@ using Catch::Matchers::Contains;
 TEST_CASE("keysInFileOrder returns the keys of the pointed object in the file's order") {
   test_support::TempDir dir;
   std::vector<std::string> keys{"a", "b.c", "zeta", "m", "a1", "Z", "world.contact.model", "policy.type"};
-  std::mt19937_64 rng(11);
+  common::Random rng(11);
   for (int trial = 0; trial < 20; ++trial) {
-    std::shuffle(keys.begin(), keys.end(), rng);
+    rng.shuffle(keys.begin(), keys.end());
     std::string body;
     for (const auto& k : keys) body += (body.empty() ? "" : ", ") + ("\"" + k + "\": [1, {\"y\": 0, \"x\": 1}]");
     const auto path = dir.write("doc.json", "{\"kind\": \"x\", \"outer\": {\"sweep\": {" + body + "}}}");
@@ -52,10 +51,10 @@ TEST_CASE("arrangeInOrder is a permutation of its keys led by the file order") {
   CHECK(common::arrangeInOrder(keys, {}) == keys);
   // Keys the file has but the document lost are dropped; duplicates in the order count once.
   CHECK(common::arrangeInOrder(keys, {"x", "d", "d", "b"}) == std::vector<std::string>{"d", "b", "a", "c"});
-  std::mt19937_64 rng(5);
+  common::Random rng(5);
   std::vector<std::string> order = keys;
   for (int trial = 0; trial < 10; ++trial) {
-    std::shuffle(order.begin(), order.end(), rng);
+    rng.shuffle(order.begin(), order.end());
     CHECK(common::arrangeInOrder(keys, order) == order);
   }
 }

@@ -2,10 +2,10 @@
 // Synthetic demonstrations for the dmp tests: minimum-jerk paths through via points, optionally with
 // seeded Gaussian noise. Test-only; the committed demos come from lib/dmp/tools/make_demos.cpp.
 #include <Eigen/Core>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "common/random.hpp"
 #include "dmp/demo.hpp"
 #include "dmp/min_jerk.hpp"
 
@@ -22,9 +22,8 @@ inline dmp::Demo minJerkDemo(const Eigen::MatrixXd& knots, double duration_s, in
   demo.t_s = Eigen::VectorXd::LinSpaced(samples, 0.0, duration_s);
   demo.position = dmp::minimumJerk(knot_t, knots, demo.t_s);
   if (noise_m > 0) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> noise(0.0, noise_m);
-    for (Eigen::Index i = 0; i < demo.position.size(); ++i) demo.position.data()[i] += noise(rng);
+    common::Random rng(seed);
+    for (Eigen::Index i = 0; i < demo.position.size(); ++i) demo.position.data()[i] += rng.normal(0.0, noise_m);
   }
   return demo;
 }

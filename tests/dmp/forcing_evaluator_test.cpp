@@ -1,11 +1,12 @@
 // The rollout's forcing evaluator (window, batched exp, M W folded in, AVX2 clone) equals the plain
 // sum of eq. 4-5 and 13 written out in the test, and its shortcuts (pairs, cell hints) change nothing.
+#include "dmp/forcing_evaluator.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 #include <vector>
 
-#include "dmp/forcing_evaluator.hpp"
+#include "common/random.hpp"
 #include "reference_forcing.hpp"
 
 namespace {
@@ -15,12 +16,11 @@ struct Case {
   Eigen::MatrixXd weights, transform;
 };
 
-Case randomCase(int basis_count, double alpha, int dimension, std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
+Case randomCase(int basis_count, double alpha, int dimension, common::Random& rng) {
   Case c;
   c.basis = dmp::makeBasis(basis_count, alpha);
-  c.weights = Eigen::MatrixXd::NullaryExpr(dimension, basis_count, [&] { return 50.0 * g(rng); });
-  c.transform = Eigen::MatrixXd::NullaryExpr(dimension, dimension, [&] { return g(rng); });
+  c.weights = Eigen::MatrixXd::NullaryExpr(dimension, basis_count, [&] { return 50.0 * rng.normal(0.0, 1.0); });
+  c.transform = Eigen::MatrixXd::NullaryExpr(dimension, dimension, [&] { return rng.normal(0.0, 1.0); });
   return c;
 }
 
@@ -34,7 +34,7 @@ std::vector<double> phases(double alpha) {
 }  // namespace
 
 TEST_CASE("forcing evaluator equals the full sum of eq 4 and 5 under the transform of eq 13") {
-  std::mt19937_64 rng(5);
+  common::Random rng(5);
   double worst = 0;
   for (int basis_count : {2, 3, 5, 30, 50, 120}) {
     for (int dimension : {1, 2, 3, 4, 7}) {
@@ -59,11 +59,10 @@ TEST_CASE("forcing evaluator equals the full sum of eq 4 and 5 under the transfo
 TEST_CASE("forcing evaluator stays finite and exact for a basis file with very uneven widths") {
   // Widths from 1 to 1e6: near s = 0 some exponents fall far below the cell owner's (exp(+600) and
   // more would overflow), so those cells shift by the window's minimum instead.
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> log_width(0.0, 6.0);
+  common::Random rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     Case c = randomCase(12, 4.0, 3, rng);
-    for (int i = 0; i < 12; ++i) c.basis.widths(i) = std::pow(10.0, log_width(rng));
+    for (int i = 0; i < 12; ++i) c.basis.widths(i) = std::pow(10.0, rng.uniform(0.0, 6.0));
     dmp::ForcingEvaluator evaluator(c.basis, c.weights, c.transform);
     Eigen::VectorXd out(3);
     for (double s : phases(4.0)) {
@@ -78,15 +77,14 @@ TEST_CASE("forcing evaluator stays finite and exact for a basis file with very u
 }
 
 TEST_CASE("forcing evaluator gives the same bits for pairs and singles in any order") {
-  std::mt19937_64 rng(9);
+  common::Random rng(9);
   const Case c = randomCase(50, 4.0, 3, rng);
   dmp::ForcingEvaluator walking(c.basis, c.weights, c.transform);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   double a[3], b[3], fresh_a[3], fresh_b[3];
   for (int k = 0; k < 2000; ++k) {
     // Near pairs (an RK4 step: same cell) and far jumps (different cells, stale hint).
-    const double s1 = k % 3 == 0 ? u(rng) : std::exp(-4.0 * k / 2000.0);
-    const double s2 = k % 5 == 0 ? u(rng) : s1 * std::exp(-2e-3);
+    const double s1 = k % 3 == 0 ? rng.uniform(0.0, 1.0) : std::exp(-4.0 * k / 2000.0);
+    const double s2 = k % 5 == 0 ? rng.uniform(0.0, 1.0) : s1 * std::exp(-2e-3);
     walking.evaluate(s1, a, s2, b);
     dmp::ForcingEvaluator fresh(c.basis, c.weights, c.transform);
     fresh.evaluate(s1, fresh_a);

@@ -1,16 +1,16 @@
 // Eq. 6-13: the variants' forcing transforms (rotation, distance ratio, shape scaling) and fallbacks.
-#include <catch2/catch.hpp>
-#include <Eigen/LU>
-#include <random>
-
 #include "dmp/forcing_transform.hpp"
+
+#include <Eigen/LU>
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
 
 namespace {
 
-Eigen::VectorXd randomUnit(std::mt19937_64& rng, int n) {
-  std::normal_distribution<double> g;
+Eigen::VectorXd randomUnit(common::Random& rng, int n) {
   Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v(i) = g(rng);
+  for (int i = 0; i < n; ++i) v(i) = rng.normal();
   return v.normalized();
 }
 
@@ -23,7 +23,7 @@ void requireProperRotation(const Eigen::MatrixXd& R) {
 }  // namespace
 
 TEST_CASE("minimal rotation is proper and maps the demo direction onto the new one") {
-  std::mt19937_64 rng(3);
+  common::Random rng(3);
   for (int n : {2, 3, 5}) {
     for (int trial = 0; trial < 200; ++trial) {
       const Eigen::VectorXd from = randomUnit(rng, n);
@@ -53,7 +53,7 @@ TEST_CASE("antiparallel new direction gives a pi rotation") {
 }
 
 TEST_CASE("shape scaling L of b and c leaves the track direction alone and scales its perpendiculars") {
-  std::mt19937_64 rng(5);
+  common::Random rng(5);
   for (int trial = 0; trial < 100; ++trial) {
     Eigen::Vector3d n = randomUnit(rng, 3);
     if (trial == 0) n = Eigen::Vector3d::UnitZ();  // vertical track: height falls back to world x

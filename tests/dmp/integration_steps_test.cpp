@@ -4,10 +4,10 @@
 // optimized, and results would depend on the CPU the vector code runs on.
 #include <catch2/catch.hpp>
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include "../../lib/dmp/src/integration.hpp"
+#include "common/random.hpp"
 
 namespace {
 
@@ -19,24 +19,24 @@ struct Inputs {
 };
 
 // Values of the sizes a rollout meets (positions ~1 m, forcing up to 1e3), plus exact zeros.
-Inputs randomInputs(int padded, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+Inputs randomInputs(int padded, common::Random& rng) {
   Inputs in;
   for (auto* values : {&in.x, &in.v, &in.g, &in.f1, &in.f2, &in.f4}) {
     values->resize(static_cast<std::size_t>(padded));
-    for (double& value : *values) value = u(rng) < 0.1 ? 0.0 : n(rng) * std::pow(10.0, 3.0 * u(rng) - 1.0);
+    for (double& value : *values)
+      value =
+          rng.uniform(0.0, 1.0) < 0.1 ? 0.0 : rng.normal(0.0, 1.0) * std::pow(10.0, 3.0 * rng.uniform(0.0, 1.0) - 1.0);
   }
-  in.d = 5.0 + 45.0 * u(rng);
+  in.d = 5.0 + 45.0 * rng.uniform(0.0, 1.0);
   in.k = in.d * in.d / 4.0;
-  in.h = 1e-4 + 2e-3 * u(rng);
+  in.h = 1e-4 + 2e-3 * rng.uniform(0.0, 1.0);
   return in;
 }
 
 }  // namespace
 
 TEST_CASE("vector rk4 and euler steps equal the scalar steps bit for bit in every dimension") {
-  std::mt19937_64 rng(17);
+  common::Random rng(17);
   for (int padded : {4, 8, 12}) {
     for (int trial = 0; trial < 200; ++trial) {
       Inputs rk4 = randomInputs(padded, rng);

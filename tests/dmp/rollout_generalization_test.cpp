@@ -1,9 +1,9 @@
 // The paper's claims (Fig. 1-3) as properties of rollouts: reproduction, exact similarity under the
 // rotation variant, exact height scaling under the modified variant, and the distortions they avoid.
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
-#include <random>
+#include <catch2/catch.hpp>
 
+#include "common/random.hpp"
 #include "demo_factory.hpp"
 #include "dmp/forcing_transform.hpp"
 #include "dmp/rollout.hpp"
@@ -42,12 +42,11 @@ TEST_CASE("each variant reproduces the demo with its own start and goal") {
 TEST_CASE("rotation variant rollout to a new goal is the similarity-transformed demo rollout") {
   const dmp::SkillSpec& skill = dmp_test::arcSkill(Variant::rotation);
   const dmp::Trajectory demo_rollout = run(skill, skill.demo_start, skill.demo_goal);
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
+  common::Random rng(11);
   double classic_distortion = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    const Eigen::Vector3d start(u(rng), u(rng), u(rng));
-    Eigen::Vector3d goal = start + 0.6 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d start(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    Eigen::Vector3d goal = start + 0.6 * Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     if (trial == 0) goal = start - 1.7 * (skill.demo_goal - skill.demo_start);  // antiparallel
     const Eigen::Vector3d demo_delta = skill.demo_goal - skill.demo_start, delta = goal - start;
     const double s_g = delta.norm() / demo_delta.norm();

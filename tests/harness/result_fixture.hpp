@@ -1,10 +1,10 @@
 #pragma once
 // Result directories with synthetic runs, for the table/compare/plot CLI tests (no physics).
 #include <filesystem>
-#include <random>
 #include <string>
 
 #include "common/atomic_file.hpp"
+#include "common/random.hpp"
 #include "support/temp_dir.hpp"
 #include "tasks/experiment_spec.hpp"
 #include "tasks/peg_ring/summary.hpp"
@@ -13,8 +13,7 @@ namespace harness_test {
 
 /// A run whose insertion i takes base(i) + shift attempts, with seeded jitter.
 inline tasks::peg_ring::RunLog syntheticRun(std::uint64_t seed, int insertions, int shift) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> jitter(0, 2);
+  common::Random rng(seed);
   tasks::peg_ring::RunLog run;
   run.header.seed = seed;
   run.header.policy = "bls";
@@ -22,7 +21,7 @@ inline tasks::peg_ring::RunLog syntheticRun(std::uint64_t seed, int insertions, 
   for (int i = 0; i < insertions; ++i) {
     tasks::peg_ring::TrialRecord t;
     t.insertion = i;
-    t.attempts = 1 + (insertions - i) / 10 + jitter(rng) + shift;
+    t.attempts = 1 + (insertions - i) / 10 + static_cast<int>(rng.uniformInt(0, 2)) + shift;
     t.success = t.inserted = true;
     t.start_point_m = {0.5 + 0.001 * std::cos(i), 0.001 * std::sin(i)};
     t.ring_center_m = {0.5, 0.0};

@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "common/json_file.hpp"
+#include "common/random.hpp"
 #include "sim/world.hpp"
 #include "sim/world_spec.hpp"
-#include "tasks/peg_ring/run.hpp"
 
 namespace touch_test {
 namespace {
@@ -29,12 +29,11 @@ struct TouchSpec : tasks::TaskSpec {
 
 const TouchSpec& specOf(const tasks::TaskSpec& s) { return static_cast<const TouchSpec&>(s); }
 
-double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
 Json trialRecord(const TouchSpec& spec, std::uint64_t seed, int trial) {
-  const std::uint64_t s = tasks::peg_ring::subSeed(seed, static_cast<std::uint64_t>(trial));
-  const Eigen::Vector2d u(unit(tasks::peg_ring::subSeed(s, 1)), unit(tasks::peg_ring::subSeed(s, 2)));
-  const Eigen::Vector2d xy = spec.region_min_m + u.cwiseProduct(spec.region_max_m - spec.region_min_m);
+  const std::uint64_t s = common::mixSeed(seed, static_cast<std::uint64_t>(trial));
+  common::Random rng(common::mixSeed(s, 1));
+  const Eigen::Vector2d xy(rng.uniform(spec.region_min_m.x(), spec.region_max_m.x()),
+                           rng.uniform(spec.region_min_m.y(), spec.region_max_m.y()));
   sim::World world(spec.world, s);
   const double top = spec.world.table.top_z_m;
   Eigen::Isometry3d pad = Eigen::Isometry3d::Identity();

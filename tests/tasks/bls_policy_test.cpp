@@ -1,8 +1,9 @@
 // The BLS policy on a synthetic contact model (no physics): calibration, relabelled learning, frozen.
-#include <catch2/catch.hpp>
-#include <random>
-
 #include "tasks/peg_ring/bls_policy.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -30,11 +31,10 @@ std::vector<LabelledSample> calibration(int k, double radius) {
 }
 
 double heldOutError(const Policy& p, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  common::Random rng(seed);
   double sum = 0;
   for (int i = 0; i < 200; ++i) {
-    const double r = 0.001 + 0.004 * u(rng), a = 2 * M_PI * u(rng);
+    const double r = 0.001 + 0.004 * rng.uniform(0, 1), a = 2 * M_PI * rng.uniform(0, 1);
     const Eigen::Vector2d e = r * Eigen::Vector2d(std::cos(a), std::sin(a));
     sum += (*p.predictCorrection(syntheticWrench(e)) + e).norm();
   }
@@ -43,10 +43,9 @@ double heldOutError(const Policy& p, std::uint64_t seed) {
 
 // Insertions against the synthetic model: success when within 1 mm of the hole at the origin.
 void learn(Policy& p, int insertions, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  common::Random rng(seed);
   for (int n = 0; n < insertions; ++n) {
-    const double r = 0.001 + 0.004 * u(rng), a = 2 * M_PI * u(rng);
+    const double r = 0.001 + 0.004 * rng.uniform(0, 1), a = 2 * M_PI * rng.uniform(0, 1);
     Eigen::Vector2d point = r * Eigen::Vector2d(std::cos(a), std::sin(a));
     p.beginInsertion(point);
     std::vector<AttemptObservation> attempts;

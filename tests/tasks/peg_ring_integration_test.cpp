@@ -5,6 +5,7 @@
 // and less consistent one across seeds; results/peg_ring/README.md.)
 #include <catch2/catch.hpp>
 
+#include "common/random.hpp"
 #include "tasks/experiment_spec.hpp"
 #include "tasks/peg_ring/bls_policy.hpp"
 #include "tasks/peg_ring/run.hpp"
@@ -76,7 +77,7 @@ TEST_CASE("peg ring run learns exactly the relabelled attempts") {
   // Replaying the log through a fresh policy (same seed, same calibration, relabel + update after each
   // success) reproduces every prediction the run logged, bit for bit.
   const auto& run = shortRun();
-  BlsPolicy replay(run.spec.policy, subSeed(1, 1));
+  BlsPolicy replay(run.spec.policy, common::mixSeed(1, 1));
   const auto calibration = calibrationSamples(run.log.header);
   replay.calibrate(calibration);
   int learned = 0;
@@ -102,7 +103,7 @@ TEST_CASE("peg ring bls updates keep the prediction error on attempts not learne
   // Greville alike). The learned model sits at the labels' noise (p* is anywhere within the 1 mm
   // clearance): the protocol (issue 15) is where that is addressed. Here: learning stays within it.
   const auto& run = shortRun();
-  BlsPolicy frozen(run.spec.policy, subSeed(1, 1)), learned(run.spec.policy, subSeed(1, 1));
+  BlsPolicy frozen(run.spec.policy, common::mixSeed(1, 1)), learned(run.spec.policy, common::mixSeed(1, 1));
   frozen.calibrate(calibrationSamples(run.log.header));
   learned.calibrate(calibrationSamples(run.log.header));
   for (int i = 0; i < kLearnedFrom; ++i) learned.endInsertion(observations(run.log.trials[i]), run.log.trials[i].success);

@@ -1,38 +1,38 @@
 // Run logs: records round-trip bit-exactly; a torn last line (a killed run) is detected, not fatal.
-#include <catch2/catch.hpp>
-#include <random>
-
-#include "support/temp_dir.hpp"
 #include "tasks/peg_ring/record_json.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace tasks::peg_ring;
 using Catch::Matchers::Contains;
 
 namespace {
 
-TrialRecord randomTrial(std::mt19937_64& rng, int insertion) {
-  std::normal_distribution<double> g(0.0, 1.0);
+TrialRecord randomTrial(common::Random& rng, int insertion) {
   TrialRecord t;
   t.insertion = insertion;
-  t.ring_center_m = {g(rng), g(rng)};
-  t.start_point_m = {g(rng) * 1e-3, g(rng) / 3};
+  t.ring_center_m = {rng.normal(0.0, 1.0), rng.normal(0.0, 1.0)};
+  t.start_point_m = {rng.normal(0.0, 1.0) * 1e-3, rng.normal(0.0, 1.0) / 3};
   t.success = insertion % 2 == 0;
   t.attempts = 3;
   for (int i = 0; i < 3; ++i) {
     AttemptRecord a;
-    a.point_m = {g(rng), g(rng)};
-    a.wrench = Wrench::NullaryExpr([&] { return g(rng); });
+    a.point_m = {rng.normal(0.0, 1.0), rng.normal(0.0, 1.0)};
+    a.wrench = Wrench::NullaryExpr([&] { return rng.normal(0.0, 1.0); });
     a.contact = true;
     a.detected_success = i == 2;
-    a.wrench_distance_n = std::abs(g(rng));
+    a.wrench_distance_n = std::abs(rng.normal(0.0, 1.0));
     a.inserted = i == 2;
-    a.insertion_depth_m = g(rng) * 1e-3;
+    a.insertion_depth_m = rng.normal(0.0, 1.0) * 1e-3;
     a.ring_center_m = t.ring_center_m;
     a.has_next = i < 2;
-    a.next_point_m = {g(rng), g(rng)};
+    a.next_point_m = {rng.normal(0.0, 1.0), rng.normal(0.0, 1.0)};
     a.has_prediction = i == 0;
-    a.prediction_m = {g(rng), g(rng)};
-    a.end_time_s = 0.1 * i + g(rng) * 1e-9;
+    a.prediction_m = {rng.normal(0.0, 1.0), rng.normal(0.0, 1.0)};
+    a.end_time_s = 0.1 * i + rng.normal(0.0, 1.0) * 1e-9;
     t.attempt_log.push_back(a);
   }
   t.disturbances.push_back({"flange_push", 2, 0.25, Eigen::Vector3d(1.0 / 3, 0, -2)});
@@ -46,7 +46,7 @@ TrialRecord randomTrial(std::mt19937_64& rng, int insertion) {
 
 TEST_CASE("run records round trip bit exactly through the jsonl writer") {
   test_support::TempDir dir;
-  std::mt19937_64 rng(9);
+  common::Random rng(9);
   RunHeader h;
   h.experiment = "e";
   h.group = "policy.type=bls";
@@ -81,7 +81,7 @@ TEST_CASE("run records round trip bit exactly through the jsonl writer") {
 
 TEST_CASE("a torn last line is dropped and flagged while a bad middle line is an error with its line") {
   test_support::TempDir dir;
-  std::mt19937_64 rng(2);
+  common::Random rng(2);
   RunHeader h;
   h.run_id = "x";
   const std::string header = toJson(h).dump() + "\n";

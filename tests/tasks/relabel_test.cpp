@@ -1,23 +1,23 @@
 // §III.B.4: the label of failed attempt i is p* − p_i, the sum of the later moves.
-#include <catch2/catch.hpp>
-#include <random>
-
 #include "tasks/peg_ring/relabel.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
 
 using tasks::peg_ring::relabelAttempts;
 using tasks::peg_ring::relabelCorrections;
 
 namespace {
-std::vector<Eigen::Vector2d> randomPath(std::mt19937_64& rng, int n) {
-  std::normal_distribution<double> g(0.0, 0.003);
+std::vector<Eigen::Vector2d> randomPath(common::Random& rng, int n) {
   std::vector<Eigen::Vector2d> p(static_cast<std::size_t>(n));
-  for (auto& x : p) x = {g(rng), g(rng)};
+  for (auto& x : p) x = {rng.normal(0.0, 0.003), rng.normal(0.0, 0.003)};
   return p;
 }
 }  // namespace
 
 TEST_CASE("each relabelled correction is the sum of the moves that followed it") {
-  std::mt19937_64 rng(3);
+  common::Random rng(3);
   for (int n = 2; n < 12; ++n) {
     const auto p = randomPath(rng, n);
     const auto labels = relabelCorrections(p);
@@ -32,7 +32,7 @@ TEST_CASE("each relabelled correction is the sum of the moves that followed it")
 }
 
 TEST_CASE("relabelling is invariant to where the ring is") {
-  std::mt19937_64 rng(5);
+  common::Random rng(5);
   const auto p = randomPath(rng, 6);
   auto shifted = p;
   for (auto& x : shifted) x += Eigen::Vector2d(0.4, -1.3);

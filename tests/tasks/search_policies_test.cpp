@@ -1,8 +1,9 @@
 // The baselines: the spiral covers the disk without stepping over a 1 mm hole; random probing is uniform.
-#include <catch2/catch.hpp>
-#include <random>
-
 #include "tasks/peg_ring/search_policies.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
 
 using tasks::peg_ring::spiralOffset;
 
@@ -24,11 +25,10 @@ TEST_CASE("spiral with pitch and step at the clearance leaves no hole of the dis
   const double pitch = 0.001, step = 0.001, radius = 0.005;
   std::vector<Eigen::Vector2d> probes;
   for (int k = 0; spiralOffset(k, pitch, step).norm() < radius + pitch; ++k) probes.push_back(spiralOffset(k, pitch, step));
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(-radius, radius);
+  common::Random rng(1);
   double worst = 0;
   for (int i = 0; i < 20000; ++i) {
-    const Eigen::Vector2d x(u(rng), u(rng));
+    const Eigen::Vector2d x(rng.uniform(-radius, radius), rng.uniform(-radius, radius));
     if (x.norm() > radius) continue;
     double best = 1;
     for (const auto& p : probes) best = std::min(best, (p - x).norm());

@@ -1,9 +1,9 @@
 // Student-t quantiles against published table values, and the interval's coverage as a property.
-#include <catch2/catch.hpp>
-#include <random>
-
 #include "tasks/stats.hpp"
 
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
 
 TEST_CASE("student t quantiles match published tables") {
   // Two-sided 95 % critical values (e.g. NIST/SEMATECH e-Handbook, table 1.3.6.7.2).
@@ -25,13 +25,12 @@ TEST_CASE("student t cdf is symmetric and inverts its quantile") {
 }
 
 TEST_CASE("the 95 percent t interval covers the true mean about 95 percent of the time") {
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> normal(3.0, 2.0);
+  common::Random rng(7);
   int covered = 0;
   const int repeats = 4000;
   for (int r = 0; r < repeats; ++r) {
     std::vector<double> v(5);
-    for (auto& x : v) x = normal(rng);
+    for (auto& x : v) x = rng.normal(3.0, 2.0);
     const auto i = tasks::meanInterval(v);
     covered += (i.lo <= 3.0 && 3.0 <= i.hi) ? 1 : 0;
   }
@@ -47,14 +46,13 @@ TEST_CASE("a single value has a mean but no interval") {
 }
 
 TEST_CASE("welch difference interval covers the true difference at its nominal rate") {
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> a(1.0, 1.0), b(0.0, 3.0);  // unequal variances and sizes
+  common::Random rng(11);
   int covered = 0;
   const int repeats = 4000;
   for (int r = 0; r < repeats; ++r) {
     std::vector<double> va(6), vb(10);
-    for (auto& x : va) x = a(rng);
-    for (auto& x : vb) x = b(rng);
+    for (auto& x : va) x = rng.normal(1.0, 1.0);
+    for (auto& x : vb) x = rng.normal(0.0, 3.0);
     const auto i = tasks::differenceInterval(va, vb);
     covered += (i.lo <= 1.0 && 1.0 <= i.hi) ? 1 : 0;
   }

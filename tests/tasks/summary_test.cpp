@@ -1,9 +1,10 @@
 // The summary: window means and t-intervals recomputed independently from synthetic runs; confusion counts.
-#include <catch2/catch.hpp>
-#include <random>
-
-#include "experiment_fixture.hpp"
 #include "tasks/peg_ring/summary.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/random.hpp"
+#include "experiment_fixture.hpp"
 #include "tasks/stats.hpp"
 
 using namespace tasks::peg_ring;
@@ -11,15 +12,14 @@ using namespace tasks::peg_ring;
 namespace {
 
 RunLog syntheticRun(std::uint64_t seed, int insertions) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> attempts(1, 12);
+  common::Random rng(seed);
   RunLog run;
   run.header.seed = seed;
   run.header.policy = "spiral";
   for (int i = 0; i < insertions; ++i) {
     TrialRecord t;
     t.insertion = i;
-    t.attempts = attempts(rng);
+    t.attempts = static_cast<int>(rng.uniformInt(1, 12));
     t.success = true;
     t.inserted = true;
     for (int a = 0; a < t.attempts; ++a) {

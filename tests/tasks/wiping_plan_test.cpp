@@ -1,20 +1,19 @@
 // Stroke planning from perceived part positions: optimality of the lane, a landing point free of
 // parts, and invariance under moving and rotating the whole scene.
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <Eigen/Geometry>
-#include <random>
 
+#include "common/random.hpp"
 #include "tasks/wiping/sweep_plan.hpp"
 
 namespace {
 
 using namespace tasks::wiping;
 
-std::vector<Eigen::Vector3d> randomParts(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> x(0.35, 0.65), y(-0.15, 0.15);
+std::vector<Eigen::Vector3d> randomParts(common::Random& rng, int n) {
   std::vector<Eigen::Vector3d> parts;
-  for (int i = 0; i < n; ++i) parts.emplace_back(x(rng), y(rng), 0.0075);
+  for (int i = 0; i < n; ++i) parts.emplace_back(rng.uniform(0.35, 0.65), rng.uniform(-0.15, 0.15), 0.0075);
   return parts;
 }
 
@@ -28,7 +27,7 @@ SceneGeometry bigTable() {
 }  // namespace
 
 TEST_CASE("wiping plan covers the most parts a pad-wide lane can", "[wiping]") {
-  std::mt19937_64 rng(GENERATE(1, 2, 3, 4, 5));
+  common::Random rng(GENERATE(1, 2, 3, 4, 5));
   const auto parts = randomParts(rng, 24);
   CleaningSpec cleaning;
   const SweepFrame frame = SweepFrame::fromCleaning(cleaning);
@@ -55,7 +54,7 @@ TEST_CASE("wiping plan covers the most parts a pad-wide lane can", "[wiping]") {
 }
 
 TEST_CASE("wiping plan is invariant under moving and rotating the scene", "[wiping]") {
-  std::mt19937_64 rng(GENERATE(7, 8, 9));
+  common::Random rng(GENERATE(7, 8, 9));
   const auto parts = randomParts(rng, 20);
   const double angle = GENERATE(0.5 * M_PI, 1.0, -2.5);
   const Eigen::Rotation2Dd rot(angle);

@@ -2,10 +2,10 @@
 
 #include <Eigen/QR>
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
 #include "bls/sparse_autoencoder.hpp"
+#include "common/random.hpp"
 
 namespace bls {
 
@@ -16,19 +16,13 @@ struct BroadLearningSystem::Workspace {
 
 namespace {
 
-// Each enhancement group draws from its own stream, so adding nodes after save/load is deterministic
-// without storing generator state. splitmix64 decorrelates the (seed, group) pairs.
-std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-Eigen::MatrixXd randomMatrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+// Uniform in [-1, 1), column by column. Each enhancement group draws from its own stream
+// (common::mixSeed(seed, group)), so adding nodes after save/load is deterministic without storing
+// generator state.
+Eigen::MatrixXd randomMatrix(Eigen::Index rows, Eigen::Index cols, common::Random& rng) {
   Eigen::MatrixXd M(rows, cols);
   for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = uniformSymmetric(rng);
+    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = rng.uniform(-1.0, 1.0);
   return M;
 }
 
@@ -138,7 +132,7 @@ Eigen::MatrixXd BroadLearningSystem::features(const Eigen::MatrixXd& X) const {
 
 EnhancementGroup BroadLearningSystem::drawEnhancementGroup(int m, const Eigen::MatrixXd& Z,
                                                            std::uint64_t group_index) const {
-  std::mt19937_64 rng(streamSeed(config_.seed, group_index));
+  common::Random rng(common::mixSeed(config_.seed, group_index));
   EnhancementGroup g;
   g.weights_t = orthonormalize(randomMatrix(Z.cols() + 1, m, rng)).transpose();
   g.scale = 1.0;
@@ -171,7 +165,7 @@ FitSummary BroadLearningSystem::fit(const Eigen::MatrixXd& X, const Eigen::Matri
     H1.row(i).head(d) = xb.transpose();
   }
   H1.col(d).setConstant(kBiasInput);
-  std::mt19937_64 rng(config_.seed);
+  common::Random rng(config_.seed);
   for (int w = 0; w < config_.feature_windows; ++w) {
     FeatureWindow win;
     const Eigen::MatrixXd W_random = randomMatrix(d + 1, config_.nodes_per_window, rng);

@@ -33,8 +33,11 @@ Eigen::MatrixXd minimalRotation(const Eigen::VectorXd& from, const Eigen::Vector
     w = anyPerpendicular(from);   // antiparallel: a pi turn in any plane containing `from`
     theta = M_PI;
   } else {
-    w /= sin_theta;
     theta = std::atan2(sin_theta, cos_theta);
+    // One more Gram-Schmidt pass: for nearly (anti)parallel directions the subtraction above cancels, and
+    // w keeps a component along `from` of relative size eps/sin(theta), which would make R non-orthogonal.
+    w -= from.dot(w) * from;
+    w.normalize();
   }
   // Rotation by theta in span{from, w}, identity on its orthogonal complement.
   R += std::sin(theta) * (w * from.transpose() - from * w.transpose()) +

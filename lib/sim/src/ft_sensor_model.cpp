@@ -16,7 +16,7 @@ void FtSensorModel::offer(double time_s, const Vector6d& true_wrench) {
   Vector6d measured = true_wrench + spec_.bias;
   for (int i = 0; i < 6; ++i) {
     const double sigma = i < 3 ? spec_.force_noise_std_n : spec_.torque_noise_std_nm;
-    if (sigma > 0) measured[i] += sigma * unit_normal_(rng_);
+    if (sigma > 0) measured[i] += sigma * rng_.normal();
   }
   if (!started_) {
     output_ = measured;  // the filter starts at the first sample, not at zero

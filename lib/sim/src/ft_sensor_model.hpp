@@ -3,8 +3,8 @@
 // constant bias and white Gaussian noise, then a first-order low-pass (its DSP filter).
 #include <Eigen/Core>
 #include <cstdint>
-#include <random>
 
+#include "common/random.hpp"
 #include "sim/world_spec.hpp"
 
 namespace sim::detail {
@@ -25,8 +25,7 @@ class FtSensorModel {
   double alpha_;  ///< low-pass gain per sample: 1 − exp(−2π f_c T)
   double next_sample_s_ = 0.0;
   bool started_ = false;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  common::Random rng_;
   Vector6d output_ = Vector6d::Zero();
 };
 

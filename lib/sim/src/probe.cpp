@@ -2,8 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <random>
 #include <stdexcept>
+
+#include "common/random.hpp"
 
 namespace sim {
 
@@ -54,14 +55,12 @@ ProbeResult runProbe(const WorldSpec& spec, std::uint64_t seed, const Eigen::Vec
 std::vector<Eigen::Vector2d> probeGrid(double r_min_m, double r_max_m, int count, std::uint64_t seed) {
   if (!(r_min_m >= 0 && r_max_m >= r_min_m && std::isfinite(r_max_m)) || count < 1)
     throw std::invalid_argument("probe grid needs 0 <= r_min <= r_max and at least one probe");
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  common::Random rng(seed);
   std::vector<Eigen::Vector2d> offsets;
   offsets.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
-    const double r = std::sqrt(r_min_m * r_min_m + unit(rng) * (r_max_m * r_max_m - r_min_m * r_min_m));
-    const double a = 2.0 * 3.14159265358979323846 * unit(rng);
-    offsets.emplace_back(r * std::cos(a), r * std::sin(a));
+    const double r = std::sqrt(r_min_m * r_min_m + rng.uniform() * (r_max_m * r_max_m - r_min_m * r_min_m));
+    offsets.push_back(r * rng.unitCircle());
   }
   return offsets;
 }

@@ -10,12 +10,7 @@ namespace sim {
 namespace {
 
 // Independent random streams per purpose, so that adding a noise source never moves the scene.
-std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+constexpr std::uint64_t kSceneStream = 0, kSensorStream = 1;
 
 std::vector<MaterialSpec> materialTable(const WorldSpec& spec, std::vector<std::string>& names) {
   std::vector<MaterialSpec> table;
@@ -29,7 +24,7 @@ std::vector<MaterialSpec> materialTable(const WorldSpec& spec, std::vector<std::
 }  // namespace
 
 World::Impl::Impl(const WorldSpec& spec_in, std::uint64_t seed_in)
-    : spec(spec_in), seed(seed_in), sensor(spec_in.sensor, streamSeed(seed_in, 1)) {
+    : spec(spec_in), seed(seed_in), sensor(spec_in.sensor, common::mixSeed(seed_in, kSensorStream)) {
   build();
   if (spec.camera) {
     camera.emplace(*spec.camera, streamSeed(seed_in, 2));
@@ -103,7 +98,7 @@ void World::Impl::build() {
   table = addBody(table_shape, 0.0, btTransform(btQuaternion::getIdentity(), detail::toBt(table_centre)),
                   t.material);
 
-  std::mt19937_64 scene_rng(streamSeed(seed, 0));
+  common::Random scene_rng(common::mixSeed(seed, kSceneStream));
   if (spec.ring) buildRing(scene_rng);
   if (spec.parts) buildParts(scene_rng);
   if (arm) {
@@ -113,13 +108,13 @@ void World::Impl::build() {
   }
 }
 
-void World::Impl::buildRing(std::mt19937_64& rng) {
+void World::Impl::buildRing(common::Random& rng) {
   const RingSpec& r = *spec.ring;
   const auto ring_shape = detail::makeRingShape(r, spec.contact.margin_m, shapes);
   Eigen::Isometry3d pose = nominalRingPose(spec);
   if (r.position_jitter_m > 0) {
-    std::uniform_real_distribution<double> jitter(-r.position_jitter_m, r.position_jitter_m);
-    const double dx = jitter(rng), dy = jitter(rng);
+    const double dx = rng.uniform(-r.position_jitter_m, r.position_jitter_m);
+    const double dy = rng.uniform(-r.position_jitter_m, r.position_jitter_m);
     pose.translation() += Eigen::Vector3d(dx, dy, 0);
   }
   ring_to_body = ring_shape.ring_to_body;
@@ -132,10 +127,9 @@ void World::Impl::buildRing(std::mt19937_64& rng) {
   ring = addBody(ring_shape.shape, r.mass_kg, detail::toBt(pose) * ring_to_body, r.material, &ring_shape.inertia);
 }
 
-void World::Impl::buildParts(std::mt19937_64& rng) {
+void World::Impl::buildParts(common::Random& rng) {
   const PartsSpec& p = *spec.parts;
   auto* shape = detail::makeBox(p.size_m, spec.contact.margin_m, shapes);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double clearance = p.size_m.head<2>().norm();  // no overlap whatever the yaws
   std::vector<Eigen::Vector2d> placed;
   for (int i = 0; i < p.count; ++i) {
@@ -143,15 +137,16 @@ void World::Impl::buildParts(std::mt19937_64& rng) {
     bool free = false;
     // Rejection sampling with a bounded number of draws; a crowded region stacks the last parts.
     for (int attempt = 0; attempt < 100 && !free; ++attempt) {
-      xy << p.region_min_m.x() + unit(rng) * (p.region_max_m.x() - p.region_min_m.x()),
-          p.region_min_m.y() + unit(rng) * (p.region_max_m.y() - p.region_min_m.y());
+      xy << rng.uniform(p.region_min_m.x(), p.region_max_m.x()), rng.uniform(p.region_min_m.y(), p.region_max_m.y());
       free = std::none_of(placed.begin(), placed.end(),
                           [&](const Eigen::Vector2d& q) { return (q - xy).norm() < clearance; });
     }
     int below = 0;
     for (const auto& q : placed) below += (q - xy).norm() < clearance ? 1 : 0;
-    const double yaw = unit(rng) * 2.0 * 3.14159265358979323846;
-    const btTransform pose(btQuaternion(btVector3(0, 0, 1), yaw),
+    // A uniform yaw without libm: (cos, sin) of the half angle from the unit circle, whose double cover
+    // of the rotations makes the yaw uniform too.
+    const Eigen::Vector2d half = rng.unitCircle();
+    const btTransform pose(btQuaternion(0, 0, half.y(), half.x()),
                            btVector3(xy.x(), xy.y(), spec.table.top_z_m + (below + 0.5) * p.size_m.z()));
     placed.push_back(xy);
     parts.push_back(addBody(shape, p.mass_kg, pose, p.material));

@@ -4,9 +4,9 @@
 
 #include <memory>
 #include <optional>
-#include <random>
 #include <vector>
 
+#include "common/random.hpp"
 #include "contact_law.hpp"
 #include "depth_camera.hpp"
 #include "face_on_box_collision.hpp"
@@ -27,8 +27,8 @@ struct World::Impl {
   Impl& operator=(const Impl&) = delete;
 
   void build();
-  void buildRing(std::mt19937_64& rng);
-  void buildParts(std::mt19937_64& rng);
+  void buildRing(common::Random& rng);
+  void buildParts(common::Random& rng);
   void buildFlangeAndTool();
   btCollisionShape* makeToolShape(double& tool_height_m);
   void buildArmAndTool();  ///< robot worlds: the tool on the arm's flange link

@@ -30,7 +30,7 @@ struct Config {
   int enhancement_nodes = 200; ///< m in eq. 15 (of the initial enhancement group)
   double shrink = 0.8;         ///< s: enhancement inputs are scaled so that max |ZW_e + b_e| = s on the training data
   double ridge = 1e-2;         ///< lambda in W = (A^T A + lambda I)^-1 A^T Y; >= 0 (0 = minimum-norm least squares)
-  std::uint64_t seed = 1;      ///< seeds the std::mt19937_64 that draws every random weight
+  std::uint64_t seed = 1;      ///< seeds the common::Random streams that draw every random weight
   /// z-score each input on the fit() data (mean 0, standard deviation 1) before the feature mapping, so
   /// inputs of different units weigh alike; false feeds them as given (for inputs already scaled).
   bool standardize_inputs = true;

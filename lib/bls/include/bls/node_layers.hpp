@@ -30,11 +30,4 @@ struct EnhancementGroup {
 /// The bias input appended to every layer input, as in the original BLS code.
 inline constexpr double kBiasInput = 0.1;
 
-/// Uniform draws in [-1, 1) from the top 53 bits of a std::mt19937_64 word, so the same seed yields the same
-/// weights on every standard library (std::uniform_real_distribution is implementation-defined).
-template <class Rng>
-double uniformSymmetric(Rng& rng) {
-  return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0;
-}
-
 }  // namespace bls

@@ -28,7 +28,7 @@ struct ProbeResult {
 ProbeResult runProbe(const WorldSpec& spec, std::uint64_t seed, const Eigen::Vector2d& offset_m);
 
 /// `count` offsets uniform in area over the annulus r_min ≤ |offset| ≤ r_max (radius sqrt(U(r_min², r_max²)),
-/// direction U(0, 2π)), drawn from `seed` (std::mt19937_64, radius then direction per probe). The same
+/// direction uniform on the circle), drawn from `seed` (common::Random, radius then direction per probe). The same
 /// seed gives the same offsets. Throws std::invalid_argument unless 0 ≤ r_min ≤ r_max and count ≥ 1.
 std::vector<Eigen::Vector2d> probeGrid(double r_min_m, double r_max_m, int count, std::uint64_t seed);
 

@@ -1,11 +1,11 @@
 #include "tasks/peg_ring/run.hpp"
 
 #include <cmath>
-#include <random>
 
 #include "bt/btlog.hpp"
 #include "bt/factory.hpp"
 #include "bt/trace.hpp"
+#include "common/random.hpp"
 #include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
 #include "tasks/peg_ring/context.hpp"
@@ -103,20 +103,12 @@ void applyDisturbances(PegRingContext& ctx, const ExperimentSpec& spec, const si
 
 }  // namespace
 
-std::uint64_t subSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + stream + 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
 Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  common::Random rng(seed);
   const double a = spec.min_radius_m, b = spec.max_radius_m;
-  const double r = spec.density == "radius" ? a + (b - a) * u(rng) : std::sqrt(a * a + (b * b - a * a) * u(rng));
-  const double th = 2 * M_PI * u(rng);
-  return r * Eigen::Vector2d(std::cos(th), std::sin(th));
+  const double u = rng.uniform();
+  const double r = spec.density == "radius" ? a + (b - a) * u : std::sqrt(a * a + (b * b - a * a) * u);
+  return r * rng.unitCircle();
 }
 
 RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
@@ -125,7 +117,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   const int steps_per_tick = stepsPerTick(spec, world_spec);
   Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")), dmp::readSkillFile(spec.skill_paths.at("descend")),
                 dmp::readSkillFile(spec.skill_paths.at("retract"))};
-  auto policy = makePolicy(spec.policy, subSeed(seed, kPolicyStream));
+  auto policy = makePolicy(spec.policy, common::mixSeed(seed, kPolicyStream));
   PegRingContext ctx(spec, world_spec, skills, *policy);
   bt::Factory factory;
   registerPegRingNodes(factory, &ctx);
@@ -140,7 +132,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   header.policy = policyTypeName(spec.policy.type);
 
   // Setup: f_d at the true centre, then the K probes (the paper's Fig. 12 blue points).
-  const std::uint64_t cal_seed = subSeed(seed, kCalibrationStream);
+  const std::uint64_t cal_seed = common::mixSeed(seed, kCalibrationStream);
   const Eigen::Vector2d centre = trueCentre(*std::make_unique<sim::World>(world_spec, cal_seed));
   header.success_wrench = calibrationDescent(ctx, world_spec, cal_seed, centre, steps_per_tick, header);
   ctx.setSuccessWrench(header.success_wrench);
@@ -168,7 +160,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   for (int i = 0; i < spec.totalInsertions(); ++i) {
     TrialRecord rec;
     rec.insertion = i;
-    const std::uint64_t world_seed = subSeed(seed, kTrialWorldStream + static_cast<std::uint64_t>(i));
+    const std::uint64_t world_seed = common::mixSeed(seed, kTrialWorldStream + static_cast<std::uint64_t>(i));
     const long long steps0 = ctx.steps();
     ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
     ctx.beginTrial(&rec);
@@ -181,8 +173,10 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
     }
     try {
       rec.ring_center_m = trueCentre(ctx.world());
-      rec.start_point_m = rec.ring_center_m +
-          sampleInitialOffset(spec.trials.initial_offset, subSeed(seed, kTrialOffsetStream + static_cast<std::uint64_t>(i)));
+      rec.start_point_m =
+          rec.ring_center_m +
+          sampleInitialOffset(spec.trials.initial_offset,
+                              common::mixSeed(seed, kTrialOffsetStream + static_cast<std::uint64_t>(i)));
       ctx.world().resetFlange(flangeAbove(ctx, rec.start_point_m));
       ctx.setTarget(rec.start_point_m);
       policy->beginInsertion(rec.start_point_m);

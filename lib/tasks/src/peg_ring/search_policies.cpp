@@ -39,10 +39,7 @@ Eigen::Vector2d SpiralPolicy::nextPoint(const AttemptObservation&, int) {
 RandomPolicy::RandomPolicy(const PolicySpec& spec, std::uint64_t seed) : spec_(spec), rng_(seed) {}
 
 Eigen::Vector2d RandomPolicy::nextPoint(const AttemptObservation&, int) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double r = spec_.search_radius_m * std::sqrt(u(rng_));
-  const double th = 2 * M_PI * u(rng_);
-  return centre_m_ + r * Eigen::Vector2d(std::cos(th), std::sin(th));
+  return centre_m_ + rng_.inDisk(spec_.search_radius_m);
 }
 
 }  // namespace tasks::peg_ring

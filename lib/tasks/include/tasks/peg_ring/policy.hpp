@@ -3,7 +3,6 @@
 // what the robot sees (its own insertion points and the contact wrench), never the ring's true position.
 #include <memory>
 #include <optional>
-#include <random>
 #include <vector>
 
 #include "tasks/experiment_spec.hpp"

@@ -5,7 +5,7 @@
 // the initial point is drawn in the 1–5 mm annulus around the true centre, the tree is ticked from the root
 // at bt_rate_hz while the world steps at its dt, until the force says "inserted" or the budget is spent.
 //
-// Determinism: every random draw derives from the run's seed through splitmix64 (the trial's world, the
+// Determinism: every random draw derives from the run's seed through common::mixSeed (the trial's world, the
 // trial's initial offset, the policy's weights), so a run's records depend on nothing but its inputs.
 #include <cstdint>
 #include <functional>
@@ -43,9 +43,6 @@ struct RunTotals {
 /// recorded as the trial's error and the run goes on.
 RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
                      const RunCallbacks& callbacks);
-
-/// splitmix64 of (seed, stream): decorrelated sub-seeds of one run seed.
-std::uint64_t subSeed(std::uint64_t seed, std::uint64_t stream);
 
 /// A point uniform in the annulus [r_min, r_max] ("area" density) or with uniform radius ("radius").
 Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed);

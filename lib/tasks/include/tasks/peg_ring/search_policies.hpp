@@ -1,6 +1,7 @@
 #pragma once
 // The two baselines that do not learn: an Archimedean spiral search (the industrial standard) and
 // uniform random probing of the uncertainty disk. Both ignore the wrench except to know they failed.
+#include "common/random.hpp"
 #include "tasks/peg_ring/policy.hpp"
 
 namespace tasks::peg_ring {
@@ -33,7 +34,7 @@ class RandomPolicy final : public Policy {
   const char* name() const override { return "random"; }
   void calibrate(const std::vector<LabelledSample>&) override {}
   void beginInsertion(const Eigen::Vector2d& start_point_m) override { centre_m_ = start_point_m; }
-  /// Uniform over the disk of radius search_radius_m around the start point (r = R√u, θ = 2πv).
+  /// Uniform over the disk of radius search_radius_m around the start point (rejection from the square).
   Eigen::Vector2d nextPoint(const AttemptObservation& failed, int attempt) override;
   void endInsertion(const std::vector<AttemptObservation>&, bool) override {}
   std::optional<Eigen::Vector2d> predictCorrection(const Wrench&) const override { return std::nullopt; }
@@ -41,7 +42,7 @@ class RandomPolicy final : public Policy {
 
  private:
   PolicySpec spec_;
-  std::mt19937_64 rng_;
+  common::Random rng_;
   Eigen::Vector2d centre_m_ = Eigen::Vector2d::Zero();
 };
 
