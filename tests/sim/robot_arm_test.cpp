@@ -4,7 +4,8 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
-#include <random>
+
+#include "common/random.hpp"
 
 #include "sim_test_support.hpp"
 
@@ -61,12 +62,11 @@ Eigen::Isometry3d at(double x, double y, double z) {
 
 TEST_CASE("arm forward kinematics matches the DH table for 100 random configurations", "[sim][robot]") {
   sim::World world(armWorld(), 1);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  common::Random rng(7);
   double worst_m = 0, worst_rad = 0;
   for (int n = 0; n < 100; ++n) {
     Eigen::VectorXd q(6);
-    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+    for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-kPi, kPi);
     world.resetJointPositions(q);
     REQUIRE(world.jointPositions().isApprox(q, 1e-12));
     const Eigen::Isometry3d expected = dhForwardKinematics(q), got = world.flangePose();
@@ -265,14 +265,13 @@ TEST_CASE("the 7-DoF arm matches its modified DH table and holds the wiping star
   CHECK(start.isApprox(spec.flange.start_position_m, 1e-9));
   CHECK(maxDrift(world, 2.0, start) <= 1e-4);
 
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  common::Random rng(11);
   const double lower[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
   const double upper[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
   double worst_m = 0;
   for (int n = 0; n < 100; ++n) {
     Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) q[i] = lower[i] + unit(rng) * (upper[i] - lower[i]);
+    for (int i = 0; i < 7; ++i) q[i] = rng.uniform(lower[i], upper[i]);
     world.resetJointPositions(q);
     worst_m = std::max(worst_m, (fk(q).translation() - world.flangePose().translation()).norm());
   }
