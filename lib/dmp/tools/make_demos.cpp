@@ -8,17 +8,18 @@
 //   * sensor noise: white, 0.15 mm per axis; physiological tremor: 8-12 Hz, 0.1 mm amplitude per axis;
 //   * sampling at 200 Hz with +-0.5 ms timestamp jitter (non-uniform, as a logger would record).
 // Units: metres, seconds; world frame z up, matching worlds/peg_ring.json (ring at x = 0.5, y = 0).
-// Every random draw comes from one std::mt19937_64 seeded by SEED (default 7): same seed, same files.
+// Every random draw comes from one common::Random seeded by SEED (default 7): same seed, same files, on any
+// standard library.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "common/random.hpp"
 #include "dmp/min_jerk.hpp"
 
 namespace {
@@ -82,37 +83,37 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path dir = argv[1];
-  std::mt19937_64 rng(argc == 3 ? std::stoull(argv[2]) : 7);
+  common::Random rng(argc == 3 ? std::stoull(argv[2]) : 7);
   std::filesystem::create_directories(dir);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
+  const auto unit = [&rng] { return rng.uniform(-1.0, 1.0); };
+  const auto gauss = [&rng] { return rng.normal(); };
   for (const SkillShape& shape : shapes()) {
     for (int demo = 1; demo <= shape.demos; ++demo) {
-      const double duration = shape.duration_s * (1.0 + 0.1 * unit(rng));
+      const double duration = shape.duration_s * (1.0 + 0.1 * unit());
       Eigen::MatrixXd knots = shape.knots;
       for (Eigen::Index j = 0; j < knots.cols(); ++j) {
         const bool end = j == 0 || j + 1 == knots.cols();
-        for (Eigen::Index r = 0; r < 3; ++r) knots(r, j) += (end ? 0.001 : 0.003) * gauss(rng);
+        for (Eigen::Index r = 0; r < 3; ++r) knots(r, j) += (end ? 0.001 : 0.003) * gauss();
       }
       Eigen::VectorXd knot_t(knots.cols());
       for (Eigen::Index j = 0; j < knots.cols(); ++j) knot_t(j) = shape.knot_fraction[j] * duration;
-      const double warp = 0.3 * unit(rng);
-      const double tremor_hz = 8.0 + 4.0 * (0.5 + 0.5 * unit(rng));
+      const double warp = 0.3 * unit();
+      const double tremor_hz = 8.0 + 4.0 * (0.5 + 0.5 * unit());
       Eigen::Vector3d tremor_phase;
-      for (int r = 0; r < 3; ++r) tremor_phase(r) = M_PI * unit(rng);
+      for (int r = 0; r < 3; ++r) tremor_phase(r) = M_PI * unit();
       const int samples = static_cast<int>(std::lround(duration * 200.0)) + 1;
       Eigen::VectorXd t(samples), warped(samples);
       for (int i = 0; i < samples; ++i) {
         const double nominal = duration * i / (samples - 1);
         const bool end = i == 0 || i + 1 == samples;
-        t(i) = end ? nominal : nominal + 0.0005 * unit(rng);
+        t(i) = end ? nominal : nominal + 0.0005 * unit();
         const double u = t(i) / duration;
         warped(i) = duration * (u + warp * std::sin(2 * M_PI * u) / (2 * M_PI));
       }
       Eigen::MatrixXd x = dmp::minimumJerk(knot_t, knots, warped);
       for (int i = 0; i < samples; ++i)
         for (int r = 0; r < 3; ++r)
-          x(r, i) += 0.00015 * gauss(rng) + 0.0001 * std::sin(2 * M_PI * tremor_hz * t(i) + tremor_phase(r));
+          x(r, i) += 0.00015 * gauss() + 0.0001 * std::sin(2 * M_PI * tremor_hz * t(i) + tremor_phase(r));
       const auto path = dir / (shape.name + "_" + std::to_string(demo) + ".csv");
       writeDemo(path.string(), t, x);
       std::cout << path.string() << ": " << samples << " samples, " << duration << " s\n";
