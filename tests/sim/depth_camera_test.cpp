@@ -104,7 +104,7 @@ TEST_CASE("a box of known size shows the right pixel footprint", "[sim][camera]"
   sim::World world(spec(doc), 2);
   const sim::DepthImage& image = *world.depthImage();
   const Eigen::Vector3d truth = world.groundTruth().part_positions.at(0);
-  int on_top = 0;
+  int on_top = 0, on_side = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int v = 0; v < image.intrinsics.height_px; ++v)
     for (int u = 0; u < image.intrinsics.width_px; ++u) {
@@ -112,8 +112,10 @@ TEST_CASE("a box of known size shows the right pixel footprint", "[sim][camera]"
       if (std::abs(z - (kHeight - top)) < 1e-6) {
         ++on_top;
         centroid += image.pointAt(u, v);
+      } else if (z > kHeight - top && z < kHeight - 1e-6) {
+        ++on_side;  // the box is 28 mm off the optical axis: its two far faces show a sliver < 1 px wide
       } else {
-        REQUIRE(z == Approx(kHeight).margin(1e-6));  // straight down: the sides are edge-on
+        REQUIRE(z == Approx(kHeight).margin(1e-6));
       }
     }
   // A pixel at depth z covers (z / f)² of a plane facing the camera; the boundary pixels are in or out.
@@ -122,6 +124,7 @@ TEST_CASE("a box of known size shows the right pixel footprint", "[sim][camera]"
   const double perimeter_px = 4 * side / pixel_m;
   INFO("pixel " << pixel_m * 1e3 << " mm, expected " << expected << " px, found " << on_top);
   CHECK(std::abs(on_top - expected) < 0.5 * perimeter_px);
+  CHECK(on_side <= 0.5 * perimeter_px);  // at most one pixel along each of the two far faces
   centroid /= on_top;
   CHECK((centroid.head<2>() - truth.head<2>()).norm() < 0.5 * pixel_m);
 }

@@ -70,8 +70,8 @@ void DepthCamera::take(const btCollisionWorld& world, double time_s) {
   castRays(world, image_.depth_m);
   // Every pixel draws its dropout and noise whatever it sees, so the stream never depends on the scene.
   for (std::size_t i = 0; i < image_.depth_m.size(); ++i) {
-    const double drop = unit_(rng_);
-    const double noise = unit_normal_(rng_);
+    const double drop = rng_.uniform();
+    const double noise = rng_.normal();
     float& z = image_.depth_m[i];
     if (z <= 0) continue;
     const double sigma = spec_.depth_noise_std_at_1m_m * double(z) * double(z);

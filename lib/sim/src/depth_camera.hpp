@@ -4,9 +4,9 @@
 #include <btBulletCollisionCommon.h>
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
+#include "common/random.hpp"
 #include "sim/depth_image.hpp"
 
 namespace sim::detail {
@@ -38,9 +38,7 @@ class DepthCamera {
   Eigen::Vector3d origin_;
   std::vector<Eigen::Vector3d> rays_;      ///< per pixel, world frame, z-component 1 in the camera frame
   std::vector<double> nearest_;            ///< per pixel: nearest hit's depth so far (+inf: none)
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> unit_normal_{0.0, 1.0};
-  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  common::Random rng_;
   DepthImage image_;
   double render_wall_s_ = 0;
 };

@@ -10,7 +10,7 @@ namespace sim {
 namespace {
 
 // Independent random streams per purpose, so that adding a noise source never moves the scene.
-constexpr std::uint64_t kSceneStream = 0, kSensorStream = 1;
+constexpr std::uint64_t kSceneStream = 0, kSensorStream = 1, kCameraStream = 2;
 
 std::vector<MaterialSpec> materialTable(const WorldSpec& spec, std::vector<std::string>& names) {
   std::vector<MaterialSpec> table;
@@ -27,7 +27,7 @@ World::Impl::Impl(const WorldSpec& spec_in, std::uint64_t seed_in)
     : spec(spec_in), seed(seed_in), sensor(spec_in.sensor, common::mixSeed(seed_in, kSensorStream)) {
   build();
   if (spec.camera) {
-    camera.emplace(*spec.camera, streamSeed(seed_in, 2));
+    camera.emplace(*spec.camera, common::mixSeed(seed_in, kCameraStream));
     camera->offer(*world, 0.0);  // frame 0 shows the scene as built
   }
 }
