@@ -97,13 +97,12 @@ TEST_CASE("the arm's link bodies are named by the URDF and posed at the DH frame
   CHECK(world.linkShapes("link:flange").empty());
   CHECK_THROWS_AS(world.linkShapes("tool"), std::invalid_argument);
 
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  common::Random rng(11);
   std::vector<Eigen::Isometry3d> poses;
   double worst_m = 0, worst_rad = 0;
   for (int n = 0; n < 20; ++n) {
     Eigen::VectorXd q(6);
-    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+    for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-kPi, kPi);
     world.resetJointPositions(q);
     world.bodyPoses(poses);
     REQUIRE(poses.size() == names.size());
