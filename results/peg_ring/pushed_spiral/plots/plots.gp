@@ -29,5 +29,4 @@ set grid
 set xrange [-6:6]
 set yrange [-6:6]
 set object 1 circle at 0,0 size 1 fc rgb '#2ca02c' fs transparent solid 0.25 noborder
-set label 1 'no multi-attempt trial to show' at 0,3 center
-plot 0 notitle lc rgb 'white'
+plot for [i=0:0] 'results/peg_ring/pushed_spiral/plots/paths.dat' index i using 1:2 with linespoints pt 7 lw 1.5 title sprintf('trial %d', i+1)

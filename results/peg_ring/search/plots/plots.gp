@@ -29,4 +29,4 @@ set grid
 set xrange [-6:6]
 set yrange [-6:6]
 set object 1 circle at 0,0 size 1 fc rgb '#2ca02c' fs transparent solid 0.25 noborder
-plot for [i=0:1] 'results/peg_ring/search/plots/paths.dat' index i using 1:2 with linespoints pt 7 lw 1.5 title sprintf('trial %d', i+1)
+plot for [i=0:2] 'results/peg_ring/search/plots/paths.dat' index i using 1:2 with linespoints pt 7 lw 1.5 title sprintf('trial %d', i+1)
