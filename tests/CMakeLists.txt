@@ -63,6 +63,11 @@ endforeach()
 if(TARGET test_harness)
   add_dependencies(test_harness harness)
 endif()
+# Bad input as a user gives it, through the harness binary: every case of issue 20 as a regression test.
+skill_add_test_dir(robustness LIBS harness_cli)
+if(TARGET test_robustness)
+  add_dependencies(test_robustness harness)
+endif()
 
 # Committed results cannot go stale: the fast ones (the three wiping experiments, one peg-ring seed) are re-run
 # from their recorded commands and their summary.json compared byte for byte. When a change alters them:

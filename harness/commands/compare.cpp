@@ -23,6 +23,8 @@ void addCompareCommand(CLI::App& app) {
       task = r.task;
       summaries.push_back(std::move(r.summary));
     }
+    for (std::size_t i = 0; i < dirs->size(); ++i)  // each summary alone first, so the error names the bad one
+      renderingSummary((*dirs)[i] + "/summary.json", [&] { return task->compare({(*dirs)[i]}, {summaries[i]}); });
     std::cout << task->compare(*dirs, summaries);
   });
 }

@@ -63,7 +63,7 @@ void addFitCommand(CLI::App& app) {
   auto opt = std::make_shared<FitFlags>();
   auto* cmd = app.add_subcommand("fit", "Fit a DMP skill to one or more demonstrations (CSV)");
   cmd->add_option("DEMO", opt->demos, "Demonstration CSV files (t,x,y,z)")->required();
-  cmd->add_option("--out", opt->out, "Skill file to write (JSON)")->required();
+  cmd->add_option("--out", opt->out, "Skill file to write (JSON)")->required()->check(nonEmptyPath());
   cmd->add_option("--variant", opt->variant, "DMP variant (default modified)")
       ->check(CLI::IsMember({"classic", "rotation", "modified"}));
   cmd->add_option("--basis", opt->basis, "Basis functions per dimension (default 30)");

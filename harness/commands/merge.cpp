@@ -15,7 +15,7 @@ void addMergeCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("merge", "Join --shard result directories into one result");
   cmd->add_option("SHARD_DIR", opt->shards, "Shard result directories (all N shards of one batch)")->required();
-  cmd->add_option("--out", opt->out, "Merged result directory")->required();
+  cmd->add_option("--out", opt->out, "Merged result directory")->required()->check(nonEmptyPath());
   cmd->callback([opt] {
     const auto report = batch::mergeShards(opt->shards, opt->out);
     std::cout << "merged " << report.shards << " shards, " << report.runs << " runs into " << opt->out << '\n';

@@ -12,7 +12,8 @@ void addPlotCommand(CLI::App& app) {
   cmd->add_option("RESULT_DIR", *dir, "Result directory")->required();
   cmd->callback([dir] {
     const ResultSummary r = readResult(*dir);
-    for (const auto& png : r.task->plot(*dir, r.summary)) std::cout << png << '\n';
+    const auto pngs = renderingSummary(*dir + "/summary.json", [&] { return r.task->plot(*dir, r.summary); });
+    for (const auto& png : pngs) std::cout << png << '\n';
   });
 }
 

@@ -99,7 +99,7 @@ void addRolloutCommand(CLI::App& app) {
   auto opt = std::make_shared<RolloutFlags>();
   auto* cmd = app.add_subcommand("rollout", "Integrate a skill to a trajectory CSV (t,x,y,z,vx,vy,vz)");
   cmd->add_option("SKILL", opt->skill, "Skill file (JSON)")->required();
-  cmd->add_option("--out", opt->out, "Trajectory CSV to write")->required();
+  cmd->add_option("--out", opt->out, "Trajectory CSV to write")->required()->check(nonEmptyPath());
   cmd->add_option("--start", opt->start, "New start x,y,z (default: the demo's)");
   cmd->add_option("--goal", opt->goal, "New goal x,y,z (default: the demo's)");
   cmd->add_option("--scale", opt->scale, "Shape scale b,c (width, height; modified variant)");

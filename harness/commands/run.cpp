@@ -17,9 +17,9 @@ void addRunCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Run an experiment batch and write its result directory");
   cmd->add_option("EXPERIMENT", opt->experiment, "Experiment file (JSON)")->required();
-  cmd->add_option("--out", opt->out_dir, "Result directory (default: out/<experiment name>)");
+  cmd->add_option("--out", opt->out_dir, "Result directory (default: out/<experiment name>)")->check(nonEmptyPath());
   cmd->add_option("--jobs", opt->jobs, "Runs in parallel, each in a child process (default: one per hardware thread)")
-      ->check(CLI::PositiveNumber);
+      ->check(countInRange(1024));
   cmd->add_option("--seeds", opt->seeds, "Seed range A..B (default: the experiment's seeds)");
   cmd->add_option("--set", opt->sets, "Override key.path=value (repeatable; world.* goes to the world file)");
   cmd->add_flag("--resume", opt->resume, "Continue an interrupted run in --out");
@@ -38,7 +38,15 @@ void addRunCommand(CLI::App& app) {
     b.jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     b.resume = opt->resume;
     b.quiet = opt->quiet;
-    std::cout << batch::reportScreen(batch::runBatch(b, std::cerr));
+    const batch::BatchReport report = batch::runBatch(b, std::cerr);
+    std::cout << batch::reportScreen(report) << std::flush;
+    // Failed runs are results too (summary.json lists them), but not a success.
+    const auto failed = report.summary.at("errors").at("runs").get<std::size_t>();
+    const std::string where = " (see failed_runs in " + report.out_dir + "/summary.json)";
+    if (failed > 0 && failed >= report.runs_total) throw ExitStatus(kExitAllRunsFailed, "every run failed" + where);
+    if (failed > 0)
+      throw ExitStatus(kExitSomeRunsFailed,
+                       std::to_string(failed) + " of " + std::to_string(report.runs_total) + " runs failed" + where);
   });
 }
 

@@ -19,7 +19,8 @@ void addTableCommand(CLI::App& app) {
     for (std::size_t i = 0; i < opt->dirs.size(); ++i) {
       const ResultSummary r = readResult(opt->dirs[i]);
       if (opt->dirs.size() > 1) std::cout << (i ? "\n" : "") << "## " << opt->dirs[i] << "\n\n";
-      std::cout << r.task->table(r.summary, opt->paper);
+      const std::string path = opt->dirs[i] + "/summary.json";
+      std::cout << renderingSummary(path, [&] { return r.task->table(r.summary, opt->paper); });
     }
   });
 }

@@ -1,10 +1,29 @@
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <string>
 
+#include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "harness/commands.hpp"
 
 namespace harness {
+
+CLI::Validator countInRange(long long max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        const std::string expected = "expected a whole number from 1 to " + std::to_string(max) + ", found '" + text + "'";
+        if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos) return expected;
+        const long long value = std::stoll(text);
+        return value >= 1 && value <= max ? std::string() : expected;
+      },
+      "INT in [1, " + std::to_string(max) + "]");
+}
+
+CLI::Validator nonEmptyPath() {
+  return CLI::Validator([](std::string& text) { return text.empty() ? std::string("expected a path, found ''") : std::string(); },
+                        "PATH");
+}
 
 void buildCli(CLI::App& app) {
   app.description("Experiment harness for robot skill learning: DMP + behavior tree + BLS in Bullet.");
@@ -41,8 +60,15 @@ int runCli(int argc, const char* const* argv) {
   } catch (const common::InputError& e) {
     std::cerr << "harness: " << e.what() << '\n';
     return common::kExitBadInput;
+  } catch (const ExitStatus& e) {
+    std::cerr << "harness: " << e.what() << '\n';
+    return e.code;
   } catch (const NotImplemented& e) {
     std::cerr << "harness: " << e.what() << '\n';
+    return common::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Creating or listing a folder the user named (--out that is a file, a read-only or full filesystem).
+    std::cerr << "harness: " << e.path1().string() << ": " << common::describeErrno(e.code().value()) << '\n';
     return common::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "harness: internal error: " << e.what() << '\n';

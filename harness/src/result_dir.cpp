@@ -16,4 +16,12 @@ ResultSummary readResult(const std::string& dir) {
   return r;
 }
 
+common::InputError malformedSummary(const std::string& summary_path, const common::Json::exception& e) {
+  // e.what() is "[json.exception.out_of_range.403] key 'groups' not found": keep what follows the tag.
+  const std::string what = e.what();
+  const auto tag_end = what.find("] ");
+  return common::InputError({summary_path, 0, 0, ""}, "not a summary written by harness run: " +
+                                                         (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+}
+
 }  // namespace harness

@@ -15,6 +15,23 @@ struct NotImplemented : std::runtime_error {
       : std::runtime_error(command + ": not implemented yet") {}
 };
 
+/// Exit statuses of `harness run` besides 0 (every run done), 1 (internal error) and 2 (bad input): its
+/// results are written, but some runs, or all of them, failed (summary.json lists them under failed_runs).
+inline constexpr int kExitSomeRunsFailed = 3;
+inline constexpr int kExitAllRunsFailed = 4;
+
+/// Thrown by a subcommand that finished its work but must not report success: the CLI prints the message
+/// on one line and exits with `code`.
+struct ExitStatus : std::runtime_error {
+  ExitStatus(int exit_code, const std::string& message) : std::runtime_error(message), code(exit_code) {}
+  int code;
+};
+
+/// Flag checks whose messages say what is expected (CLI11's PositiveNumber prints a range ending in
+/// DBL_MAX's 309 digits): a whole number in [1, max], and a path that is not empty.
+CLI::Validator countInRange(long long max);
+CLI::Validator nonEmptyPath();
+
 void addRunCommand(CLI::App& app);
 void addFitCommand(CLI::App& app);
 void addRolloutCommand(CLI::App& app);
@@ -30,7 +47,8 @@ void addViewCommand(CLI::App& app);
 /// Builds the whole CLI. Exposed so tests can parse argument vectors in-process.
 void buildCli(CLI::App& app);
 
-/// Runs the CLI on argv and returns the exit code (0 ok, 2 bad input, 1 internal failure).
+/// Runs the CLI on argv and returns the exit code (0 ok, 2 bad input, 1 internal failure, 3 and 4: see
+/// kExitSomeRunsFailed).
 int runCli(int argc, const char* const* argv);
 
 }  // namespace harness

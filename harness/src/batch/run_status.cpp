@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/input_error.hpp"
+#include "common/json_file.hpp"
 
 namespace harness::batch {
 
@@ -34,10 +35,24 @@ std::vector<std::string> runFiles(const std::string& result_dir, const BatchPlan
   return files;
 }
 
+bool isResourceFailure(const std::string& error) {
+  // What the machine said no to, not what the run did: fork/pipe failing, memory, file descriptors, disk,
+  // or the kernel's OOM killer (SIGKILL of the run's child).
+  for (const char* sign : {"fork: ", "pipe: ", "std::bad_alloc", "Cannot allocate memory", "Resource temporarily unavailable",
+                           "Too many open files", "No space left on device", "no space left on device", "signal 9 ("})
+    if (error.find(sign) != std::string::npos) return true;
+  return false;
+}
+
 RunStatus inspectRun(const std::string& result_dir, const BatchPlan& plan, const PlannedRun& run) {
   RunStatus status;
   const std::string path = runLogPath(result_dir, run);
-  const bool failed = fs::exists(runFailurePath(result_dir, run));
+  const std::string failure = runFailurePath(result_dir, run);
+  const bool failed = fs::exists(failure);
+  if (failed && isResourceFailure(common::readTextFile(failure))) {
+    status.state = RunState::Incomplete;  // the machine's failure, not the run's: --resume redoes it
+    return status;
+  }
   if (!fs::exists(path)) {
     status.state = failed ? RunState::Failed : RunState::Missing;
     return status;

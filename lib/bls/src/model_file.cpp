@@ -98,13 +98,19 @@ BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, 
   m.normalizer_.scale = norm.vector("scale", static_cast<int>(d)).transpose();
   if ((m.normalizer_.scale.array() <= 0.0).any()) throw norm.error("scale", "expected positive numbers");
   norm.finish();
+  // The matrices must be the ones the config describes: fit() draws feature_windows windows of
+  // nodes_per_window nodes and a first enhancement group of enhancement_nodes (later groups are added).
   const auto windows = r.objects("feature_windows");
-  if (windows.empty()) throw r.error("feature_windows", "expected at least one window");
+  if (windows.size() != static_cast<std::size_t>(m.config_.feature_windows))
+    throw r.error("feature_windows", "expected " + std::to_string(m.config_.feature_windows) +
+                                         " windows (config.feature_windows), found " + std::to_string(windows.size()));
   for (const auto& w : windows) {
     FeatureWindow win;
     win.weights_t = readMatrix(w, "weights_t", -1, d + 1);
     const int n = static_cast<int>(win.weights_t.rows());
-    if (n < 1) throw w.error("weights_t", "expected at least one node");
+    if (n != m.config_.nodes_per_window)
+      throw w.error("weights_t", "expected " + std::to_string(m.config_.nodes_per_window) +
+                                     " rows (config.nodes_per_window), found " + std::to_string(n));
     win.low = w.vector("low", n);
     win.range = w.vector("range", n);
     if ((win.range.array() <= 0.0).any()) throw w.error("range", "expected positive numbers");
@@ -112,7 +118,13 @@ BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, 
     m.windows_.push_back(std::move(win));
   }
   const Eigen::Index nf = m.featureNodes();
-  for (const auto& g : r.objects("enhancement_groups")) {
+  const auto groups = r.objects("enhancement_groups");
+  const Eigen::Index first_group = groups.empty() ? 0 : readMatrix(groups.front(), "weights_t", -1, nf + 1).rows();
+  if (first_group != m.config_.enhancement_nodes)
+    throw r.error("enhancement_groups", "the first group has " + std::to_string(first_group) +
+                                            " nodes, config.enhancement_nodes is " +
+                                            std::to_string(m.config_.enhancement_nodes));
+  for (const auto& g : groups) {
     EnhancementGroup group;
     group.weights_t = readMatrix(g, "weights_t", -1, nf + 1);
     group.scale = g.positive("scale");

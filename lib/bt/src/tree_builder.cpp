@@ -77,9 +77,20 @@ common::InputError TreeBuilder::error(const XMLElement* at, const std::string& m
 }
 
 Tree TreeBuilder::build(const std::string& xml) {
+  // Names and attributes end up in traces and logs (JSON): they must be text. tinyxml2 does not check.
+  if (const std::size_t bad = common::invalidUtf8At(xml); bad != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
+    throw common::InputError({source_, line, 0, ""}, "not valid UTF-8 text");
+  }
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+  if (const tinyxml2::XMLError status = doc.Parse(xml.c_str(), xml.size()); status != tinyxml2::XML_SUCCESS) {
+    if (status == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
+      throw common::InputError({source_, doc.ErrorLineNum(), 0, ""},
+                               "elements nest more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                                   " deep, the XML parser's limit: move deep branches into their own <BehaviorTree> "
+                                   "and use them through <SubTree>");
     throw common::InputError({source_, doc.ErrorLineNum(), 0, ""}, std::string("malformed XML: ") + doc.ErrorStr());
+  }
   const XMLElement* root = doc.RootElement();
   if (root == nullptr || std::strcmp(root->Name(), "root") != 0)
     throw error(root, "the top element must be <root BTCPP_format=\"4\">");
@@ -160,6 +171,11 @@ NodeConfig TreeBuilder::baseConfig(const XMLElement& el, const std::string& id, 
 }
 
 Node& TreeBuilder::buildNode(const XMLElement& el, Blackboard& bb, const std::string& path) {
+  // Each <SubTree> use is a copy, so a small file can name an exponential tree (30 nested SubTrees used
+  // twice each: 2^30 nodes). Far above any real tree, far below what exhausts memory.
+  if (tree_.nodes_.size() >= kMaxTreeNodes)
+    throw error(&el, "the tree expands to more than " + std::to_string(kMaxTreeNodes) +
+                         " nodes (each <SubTree> use is a copy of its tree: are SubTrees nested and used many times?)");
   if (std::strcmp(el.Name(), "SubTree") == 0) return buildSubTree(el, bb, path);
   const char* id_attr = elementId(el);
   if (id_attr == nullptr || *id_attr == '\0') throw error(&el, std::string("<") + el.Name() + "> without an ID attribute");

@@ -13,6 +13,9 @@ class XMLElement;
 
 namespace bt {
 
+/// The most nodes a tree may expand to, SubTree copies included.
+inline constexpr std::size_t kMaxTreeNodes = 100000;
+
 class TreeBuilder {
  public:
   TreeBuilder(const Factory& factory, std::string source) : factory_(factory), source_(std::move(source)) {}

@@ -1,5 +1,6 @@
 #include "common/json_file.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,7 @@ std::string quoteList(std::initializer_list<const char*> choices) {
 }
 
 std::string describe(const Json& value) {
-  std::string text = value.dump();
+  std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return std::string(jsonTypeName(value)) + " " + text;
 }
@@ -79,19 +80,110 @@ std::string readTextFile(const std::string& path) {
   return text;
 }
 
+namespace {
+
+// Builds the document from nlohmann's SAX events so that what the DOM parser accepts silently or reports
+// without a place is an InputError with one: a key given twice in one object (the DOM keeps the last),
+// and a number that overflows a double (out_of_range.406, which carries no position).
+class CheckedDomBuilder {
+ public:
+  CheckedDomBuilder(const std::string& source, const std::string& text) : source_(source), text_(text) {}
+
+  Json result;
+
+  bool null() { return put(Json(nullptr)); }
+  bool boolean(bool v) { return put(Json(v)); }
+  bool number_integer(Json::number_integer_t v) { return put(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return put(Json(v)); }
+  bool number_float(Json::number_float_t v, const Json::string_t&) { return put(Json(v)); }
+  bool string(Json::string_t& v) { return put(Json(std::move(v))); }
+  bool binary(Json::binary_t& v) { return put(Json::binary(std::move(v))); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(Json::string_t& k) {
+    Frame& f = stack_.back();
+    if (f.node->contains(k)) throw InputError({source_, 0, 0, pathTo(k)}, "duplicate key: given twice in the same object");
+    f.key = std::move(k);
+    return true;
+  }
+  bool parse_error(std::size_t byte, const std::string& token, const Json::exception& e) {
+    if (e.id == 406) {  // out_of_range.406: a number beyond the range of a double
+      std::string shown = token.size() > 40 ? token.substr(0, 37) + "..." : token;
+      throw InputError(locateByte(source_, text_, byte), "number '" + shown + "' is out of the range of a double");
+    }
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ...";
+    // keep only the part after the location, which says what was expected.
+    const std::string what = e.what();
+    const auto colon = what.find(": ", what.find("parse error"));
+    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    throw InputError(locateByte(source_, text_, byte), "invalid JSON: " + detail);
+  }
+
+ private:
+  struct Frame {
+    Json* node;
+    std::string key;  // of the value being read, in an object
+  };
+
+  std::string pathTo(const std::string& leaf) const {
+    std::string path;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      const bool last = i + 1 == stack_.size();
+      if (f.node->is_object()) {
+        const std::string& k = last ? leaf : f.key;
+        path += path.empty() ? k : "." + k;
+      } else if (!last) {
+        path += "[" + std::to_string(f.node->size() - 1) + "]";  // the open element is the last one
+      }
+    }
+    return path;
+  }
+  Json* place(Json&& value) {
+    if (stack_.empty()) {
+      result = std::move(value);
+      return &result;
+    }
+    Frame& f = stack_.back();
+    if (f.node->is_array()) {
+      f.node->push_back(std::move(value));
+      return &f.node->back();
+    }
+    return &((*f.node)[f.key] = std::move(value));
+  }
+  bool put(Json&& value) {
+    place(std::move(value));
+    return true;
+  }
+  bool open(Json&& container) {
+    // Writing and reading documents recurses per level: bound it far above any real file.
+    if (stack_.size() >= kMaxDepth)
+      throw InputError({source_, 0, 0, pathTo(stack_.back().node->is_object() ? stack_.back().key : "")},
+                       "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    stack_.push_back({place(std::move(container)), {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  static constexpr std::size_t kMaxDepth = 256;
+  const std::string& source_;
+  const std::string& text_;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
 Json parseJsonText(const std::string& text, const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError({source, 0, 0, ""}, "is empty, expected a JSON document");
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ...";
-    // keep only the part after the location, which says what was expected.
-    std::string what = e.what();
-    const auto colon = what.find(": ", what.find("parse error"));
-    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(locateByte(source, text, e.byte), "invalid JSON: " + detail);
-  }
+  CheckedDomBuilder builder(source, text);
+  Json::sax_parse(text, &builder);
+  return std::move(builder.result);
 }
 
 Json readJsonFile(const std::string& path) { return parseJsonText(readTextFile(path), path); }
@@ -270,12 +362,13 @@ void applyOverride(Json& root, const std::string& assignment, const std::string&
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
 
+  if (!isValidUtf8(assignment)) throw InputError({source, 0, 0, ""}, "not valid UTF-8: '" + assignment + "'");
   Json value;
-  try {
-    value = Json::parse(text);
-  } catch (const Json::parse_error&) {
+  const bool numeric = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-');
+  if (Json::accept(text) || numeric)
+    value = parseJsonText(text, source + " " + path);  // a number beyond a double's range is an error, not a word
+  else
     value = text;  // a bare word such as hunt_crossley is a string
-  }
 
   Json* node = &root;
   std::string walked;

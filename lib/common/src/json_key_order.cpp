@@ -12,9 +12,9 @@ std::vector<std::string> keysInFileOrder(const std::string& path, const std::str
   nlohmann::ordered_json doc;
   try {
     doc = nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::ordered_json::parse_error&) {
+  } catch (const nlohmann::ordered_json::exception&) {
     parseJsonText(text, path);  // throws the InputError with line:column
-    throw;                      // not reached: both parsers reject the same texts
+    throw;                      // not reached: parseJsonText rejects at least what ordered_json does
   }
   const nlohmann::ordered_json::json_pointer where(json_pointer);
   if (!doc.contains(where) || !doc.at(where).is_object()) return {};

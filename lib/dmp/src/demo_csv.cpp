@@ -51,7 +51,8 @@ Demo parseDemoCsv(const std::string& text, const std::string& source) {
   Demo demo;
   demo.source = source;
   demo.columns.assign(header.begin() + 1, header.end());
-  // Column names end up in skill files: they must tell the dimensions apart.
+  // Column names end up in skill files (JSON): they must be text, and tell the dimensions apart.
+  if (!common::isValidUtf8(line)) throw fail(line_no, "", "the header is not valid UTF-8");
   for (std::size_t c = 0; c < demo.columns.size(); ++c) {
     const std::string& name = demo.columns[c];
     if (name.empty()) throw fail(line_no, "", "empty column name in the header");

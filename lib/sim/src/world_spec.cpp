@@ -1,6 +1,8 @@
 #include "sim/world_spec.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include "camera_parse.hpp"
 #include "robot/robot_spec.hpp"
@@ -27,6 +29,34 @@ Eigen::Vector3d nonNegative3(const JsonReader& r, const std::string& key, const 
   return v;
 }
 
+// A body's mass: Bullet takes 0 as "static", and masses far outside this range make its solver's
+// effective-mass ratios meaningless.
+double massKg(const JsonReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (!(v > 1e-9 && v < 1e6)) throw r.error(key, "expected a mass in (1e-09, 1e+06) kg, found " + std::to_string(v));
+  return v;
+}
+
+// What parses but cannot be simulated: the flange must start above the table, and the impedance law's
+// spring (an explicit impulse, integrated semi-implicitly by Bullet; its damping is exact) is stable only
+// for K dt^2 / m < 4, m the flange and tool.
+void checkPlausible(const JsonReader& root, const WorldSpec& w) {
+  if (!(w.flange.start_position_m.z() > w.table.top_z_m))
+    throw root.error("flange.start_position_m", "the flange starts at z = " + std::to_string(w.flange.start_position_m.z()) +
+                                                    " m, not above the table top (table.top_z_m = " +
+                                                    std::to_string(w.table.top_z_m) + " m)");
+  const double m = w.flange.mass_kg + w.tool.mass_kg;
+  const double k_max = 4.0 * m / (w.dt_s * w.dt_s);
+  for (int i = 0; i < 3; ++i)
+    if (!(w.impedance.stiffness_n_per_m[i] < k_max)) {
+      std::ostringstream msg;
+      msg << "stiffness " << w.impedance.stiffness_n_per_m[i] << " N/m is beyond what dt_s = " << w.dt_s
+          << " s can integrate: the impedance step is stable for K < 4 m / dt^2 = " << k_max << " N/m (m = flange + tool = "
+          << m << " kg)";
+      throw root.error("impedance.stiffness_n_per_m", msg.str());
+    }
+}
+
 MaterialSpec parseMaterial(const JsonReader& r) {
   MaterialSpec m;
   m.friction = r.inRange("friction", 0.0, 10.0, m.friction);
@@ -51,7 +81,7 @@ RingSpec parseRing(const JsonReader& r) {
   s.pieces = static_cast<int>(r.integerInRange("pieces", 32, 512, s.pieces));
   s.feet = static_cast<int>(r.integerInRange("feet", 3, 64, s.feet));
   s.foot_height_m = r.inRange("foot_height_m", 1e-4, 0.01, s.foot_height_m);
-  s.mass_kg = r.positive("mass_kg", s.mass_kg);
+  s.mass_kg = massKg(r, "mass_kg", s.mass_kg);
   s.material = r.string("material", s.material);
   s.position_m = vec2(r, "position_m", s.position_m);
   s.yaw_rad = r.number("yaw_rad", s.yaw_rad);
@@ -78,7 +108,7 @@ ToolSpec parseTool(const JsonReader& r) {
   } else {
     t.size_m = positive3(r, "size_m", t.size_m);
   }
-  t.mass_kg = r.positive("mass_kg", t.mass_kg);
+  t.mass_kg = massKg(r, "mass_kg", t.mass_kg);
   t.material = r.string("material", t.material);
   r.finish();
   return t;
@@ -88,7 +118,7 @@ PartsSpec parseParts(const JsonReader& r) {
   PartsSpec p;
   p.count = static_cast<int>(r.integerInRange("count", 0, 1000, p.count));
   p.size_m = positive3(r, "size_m", p.size_m);
-  p.mass_kg = r.positive("mass_kg", p.mass_kg);
+  p.mass_kg = massKg(r, "mass_kg", p.mass_kg);
   p.material = r.string("material", p.material);
   p.region_min_m = vec2(r, "region_min_m", p.region_min_m);
   p.region_max_m = vec2(r, "region_max_m", p.region_max_m);
@@ -174,6 +204,11 @@ const char* toString(ContactModel model) {
   return "?";
 }
 
+RobotSpec readRobotFile(const std::string& path) {
+  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  return detail::parseRobotSpec(common::Json(absolute), absolute);
+}
+
 WorldSpec parseWorldSpec(const common::Json& document, const std::string& source) {
   if (!document.is_object()) throw common::InputError({source, 0, 0, ""}, "expected a JSON object");
   const JsonReader root(document, source);
@@ -216,7 +251,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
     throw common::InputError({source, 0, 0, "tool.diameter_m"}, "the peg must be thinner than the ring's hole");
   if (root.has("flange")) {
     const auto r = root.object("flange");
-    w.flange.mass_kg = r.positive("mass_kg", w.flange.mass_kg);
+    w.flange.mass_kg = massKg(r, "mass_kg", w.flange.mass_kg);
     w.flange.size_m = positive3(r, "size_m", w.flange.size_m);
     w.flange.start_position_m = vec3(r, "start_position_m", w.flange.start_position_m);
     r.finish();
@@ -226,6 +261,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
     if (!w.robot->material.empty()) checkMaterial(root, w, "robot", w.robot->material);
   }
   root.finish();
+  checkPlausible(root, w);
   return w;
 }
 

@@ -29,8 +29,12 @@ std::string runFailurePath(const std::string& result_dir, const PlannedRun& run)
 /// Every file of the run: runs/<run-id><suffix> for the task's suffixes, and the failure file.
 std::vector<std::string> runFiles(const std::string& result_dir, const BatchPlan& plan, const PlannedRun& run);
 
+/// Whether a run's recorded error is the machine refusing a resource (fork, memory, file descriptors, disk
+/// space, the OOM killer's SIGKILL) rather than the run failing: such a run is redone by --resume.
+bool isResourceFailure(const std::string& error);
+
 /// Complete = a header for this run and seed, then exactly run.trials whole trial records; Failed = a failure
-/// file beside the log. Throws common::InputError if the log belongs to another run or is damaged anywhere but
+/// file beside the log (unless isResourceFailure: then the run is Incomplete and redone). Throws common::InputError if the log belongs to another run or is damaged anywhere but
 /// in its last line (a kill cannot do that; the file was edited).
 RunStatus inspectRun(const std::string& result_dir, const BatchPlan& plan, const PlannedRun& run);
 

@@ -179,6 +179,8 @@ struct WorldSpec {
 WorldSpec loadWorldSpec(const std::string& path, const std::vector<std::string>& overrides = {});
 /// The same from an already parsed document; `source` names it in errors.
 WorldSpec parseWorldSpec(const common::Json& document, const std::string& source);
+/// A robot description file (kind "robot"), read as a world's "robot": "FILE" reads it.
+RobotSpec readRobotFile(const std::string& path);
 
 /// The ring's pose as the robot's cell layout states it (no jitter): the top face centre of the
 /// hole, z up. The true pose (sim::GroundTruth::ring_pose) differs by the seeded jitter.

@@ -1,10 +1,12 @@
 // `harness plot` of a peg-ring result: gnuplot PNGs under DIR/plots/ (see report.hpp).
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "tasks/gnuplot.hpp"
 #include "tasks/peg_ring/paper_reference.hpp"
 #include "tasks/peg_ring/record_json.hpp"
@@ -24,7 +26,7 @@ constexpr const char* kTerminal = "set terminal pngcairo noenhanced";
 void writeText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw common::OutputError(path.string(), "cannot write", errno);
 }
 
 // Run logs of the directory grouped in summary order.
@@ -134,11 +136,18 @@ std::string attemptPaths(const fs::path& plots, const std::vector<std::vector<ta
 
 std::vector<std::string> plotResult(const std::string& dir, const Json& summary) {
   const fs::path plots = fs::path(dir) / "plots";
+  const bool existed = fs::exists(plots);
   fs::create_directories(plots);
-  const auto groups = readGroups(dir, summary);
-  const std::string script = learningCurve(plots, summary) + initialOffsets(plots, groups) + attemptPaths(plots, groups);
-  writeText(plots / "plots.gp", script);
-  runGnuplot((plots / "plots.gp").string());
+  try {
+    const auto groups = readGroups(dir, summary);
+    const std::string script = learningCurve(plots, summary) + initialOffsets(plots, groups) + attemptPaths(plots, groups);
+    writeText(plots / "plots.gp", script);
+    runGnuplot((plots / "plots.gp").string());
+  } catch (...) {
+    std::error_code ignored;  // a summary that cannot be plotted leaves no half-made plots/ behind
+    if (!existed) fs::remove_all(plots, ignored);
+    throw;
+  }
   return {(plots / "learning_curve.png").string(), (plots / "initial_offsets.png").string(),
           (plots / "attempt_paths.png").string()};
 }

@@ -24,7 +24,11 @@ class PegRingTask final : public Task {
     auto out = std::make_shared<PegRingSpec>();
     out->spec = parseExperimentSpec(source);
     const ExperimentSpec& s = out->spec;
-    sim::parseWorldSpec(s.world_document, s.world_path);
+    // The world must be a ring and a peg (pointed at the tabletop, every trial would run and fail).
+    const sim::WorldSpec world = sim::parseWorldSpec(s.world_document, s.world_path);
+    if (!world.ring) throw common::InputError({s.world_path, 0, 0, "ring"}, "the peg_ring task needs a ring");
+    if (world.tool.type != sim::ToolType::peg)
+      throw common::InputError({s.world_path, 0, 0, "tool.type"}, "the peg_ring task needs \"peg\"");
     for (const auto& [role, skill] : s.skill_paths) dmp::readSkillFile(skill);
     bt::Factory factory;
     registerTaskNodes(factory);
