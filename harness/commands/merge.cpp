@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "common/dir_lock.hpp"
 #include "harness/batch/merge.hpp"
 #include "harness/batch/result_writer.hpp"
 #include "harness/commands.hpp"
@@ -17,7 +18,14 @@ void addMergeCommand(CLI::App& app) {
   cmd->add_option("SHARD_DIR", opt->shards, "Shard result directories (all N shards of one batch)")->required();
   cmd->add_option("--out", opt->out, "Merged result directory")->required()->check(nonEmptyPath());
   cmd->callback([opt] {
-    const auto report = batch::mergeShards(opt->shards, opt->out);
+    common::DirLock lock = common::DirLock::acquire(opt->out);  // one writer per result directory
+    batch::MergeReport report;
+    try {
+      report = batch::mergeShards(opt->shards, opt->out);
+    } catch (...) {
+      lock.releaseAndRemoveIfUnused();
+      throw;
+    }
     std::cout << "merged " << report.shards << " shards, " << report.runs << " runs into " << opt->out << '\n';
   });
 }

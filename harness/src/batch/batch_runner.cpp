@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
+#include "common/dir_lock.hpp"
 #include "harness/batch/manifest.hpp"
 #include "harness/batch/process_pool.hpp"
 #include "harness/batch/progress.hpp"
@@ -36,6 +37,17 @@ void removeStaleTemporaries(const std::string& dir) {
   }
 }
 
+// A folder that holds files but no batch is someone else's: never write results into it. (Its lock file,
+// an empty runs/ and temporaries are what a batch killed before writing batch.json leaves.)
+void refuseUnrelatedFolder(const std::string& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == common::DirLock::kFileName || name == "runs" || name.find(".tmp.") != std::string::npos) continue;
+    throw common::InputError({dir, 0, 0, ""},
+                             "is not empty and holds no batch (found '" + name + "'): choose a new or empty --out");
+  }
+}
+
 // The manifest this invocation works under: a new one, or (with --resume) the one on disk, which must
 // describe the same batch and shard. Nothing is written before the checks have passed.
 Manifest settleManifest(const BatchOptions& o, const std::string& out_dir, const Manifest& wanted) {
@@ -46,6 +58,7 @@ Manifest settleManifest(const BatchOptions& o, const std::string& out_dir, const
   if (!exists) {
     if (holdsRuns(out_dir))
       throw common::InputError({path, 0, 0, ""}, "missing, but runs/ is not empty: cannot tell which batch to resume");
+    refuseUnrelatedFolder(out_dir);
     fs::create_directories(fs::path(out_dir) / "runs");
     removeStaleTemporaries(out_dir);
     writeManifest(out_dir, wanted);
@@ -79,21 +92,9 @@ void writeTiming(const std::string& dir, const BatchReport& r, int jobs) {
   common::writeFileAtomic((fs::path(dir) / "timing.json").string(), j.dump(2) + "\n");
 }
 
-}  // namespace
-
-BatchReport runBatch(const BatchOptions& o, std::ostream& progress_out) {
-  const auto t0 = Clock::now();
-  // Parse and validate once, every group, before anything touches --out.
-  Manifest wanted;
-  wanted.source = tasks::loadExperimentSource(o.experiment_path, o.overrides);
-  wanted.source.path = fs::absolute(wanted.source.path).lexically_normal().string();
-  wanted.source.world_path = fs::absolute(wanted.source.world_path).lexically_normal().string();
-  wanted.sweep_order = sweepOrderInFile(wanted.source);
-  wanted.shard = o.shard;
-  BatchPlan plan = makePlan(wanted.source, o.seeds, wanted.sweep_order);
-  wanted.seeds = plan.seeds;
-  const std::string out_dir = o.out_dir.empty() ? (fs::path("out") / plan.base->header.name).string() : o.out_dir;
-
+// The batch in its result directory, whose lock this process holds.
+BatchReport runLocked(const BatchOptions& o, const Manifest& wanted, BatchPlan plan, const std::string& out_dir,
+                      Clock::time_point t0, std::ostream& progress_out) {
   const Manifest manifest = settleManifest(o, out_dir, wanted);
   // A batch.json written before sweep_order was recorded keeps the sorted order its runs were made in.
   if (manifest.sweep_order != wanted.sweep_order) plan = planFromManifest(manifest);
@@ -157,6 +158,32 @@ BatchReport runBatch(const BatchOptions& o, std::ostream& progress_out) {
   report.wall_time_s = secondsSince(t0);
   writeTiming(out_dir, report, o.jobs);
   return report;
+}
+
+}  // namespace
+
+BatchReport runBatch(const BatchOptions& o, std::ostream& progress_out) {
+  const auto t0 = Clock::now();
+  // Parse and validate once, every group, before anything touches --out.
+  Manifest wanted;
+  wanted.source = tasks::loadExperimentSource(o.experiment_path, o.overrides);
+  wanted.source.path = fs::absolute(wanted.source.path).lexically_normal().string();
+  wanted.source.world_path = fs::absolute(wanted.source.world_path).lexically_normal().string();
+  wanted.sweep_order = sweepOrderInFile(wanted.source);
+  wanted.shard = o.shard;
+  BatchPlan plan = makePlan(wanted.source, o.seeds, wanted.sweep_order);
+  wanted.seeds = plan.seeds;
+  const std::string out_dir = o.out_dir.empty() ? (fs::path("out") / plan.base->header.name).string() : o.out_dir;
+
+  // One writer per result directory: locked before anything in it is read, held to the end (a second run or
+  // --resume on it is refused, naming this process's pid).
+  common::DirLock lock = common::DirLock::acquire(out_dir);
+  try {
+    return runLocked(o, wanted, std::move(plan), out_dir, t0, progress_out);
+  } catch (...) {
+    lock.releaseAndRemoveIfUnused();  // refused before writing anything: no folder left behind
+    throw;
+  }
 }
 
 std::string reportScreen(const BatchReport& r) {

@@ -56,7 +56,8 @@ struct BatchReport {
 
 /// Runs the batch. Validates every group of the batch (the task's parse: world, tree, skills, every file)
 /// before it creates --out or writes anything. Throws common::InputError for bad input (including a run's
-/// InputError, which stops the batch: every run would hit it) and for an --out that holds another batch.
+/// InputError, which stops the batch: every run would hit it), for an --out that holds another batch or files
+/// of something else, and for an --out another process holds (DIR/.lock, common::DirLock, held throughout).
 BatchReport runBatch(const BatchOptions& options, std::ostream& progress);
 
 /// The closing lines: table, errors, runs, wall time, simulated time, steps/s.
