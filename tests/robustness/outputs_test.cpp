@@ -35,13 +35,13 @@ class Tmpfs {
 
 }  // namespace
 
-TEST_CASE("--out in a folder that does not exist") {
+TEST_CASE("an --out in a folder that does not exist") {
   Workspace ws;
   ws.expectRefused("fit " + kDemo + " --out no/such/s.json --method lwr", "no/such/s.json: cannot create the file: its folder does not exist");
   ws.expectRefused("rollout " + kSkill + " --out no/such/t.csv", "its folder does not exist");
 }
 
-TEST_CASE("--out that is empty, or a file where a folder is needed") {
+TEST_CASE("an --out that is empty, or a file where a folder is needed") {
   Workspace ws;
   for (const char* cmd : {"fit x.csv --out ''", "rollout s.json --out ''", "run e.json --out ''", "merge a --out ''"})
     ws.expectRefused(cmd, "--out: expected a path");

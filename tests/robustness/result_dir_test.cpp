@@ -56,7 +56,7 @@ TEST_CASE("a run that fails validation leaves no folder, so the corrected comman
 TEST_CASE("a wiping batch that fails validation leaves nothing behind either") {
   Workspace ws;
   const std::string wiping = robustness::sh(robustness::shipped("experiments/wiping/nominal.json"));
-  ws.expectRefused("run " + wiping + " --out w --seeds 1..1 --quiet --set world.tool.type=peg", "the wiping task needs");
+  ws.expectRefused("run " + wiping + " --out w --seeds 1..1 --quiet --set world.tool.type=peg", "tabletop.json: key 'tool.size_m'");
   ws.expectRefused("run " + wiping + " --out w --seeds 1..1 --quiet --set no_such_key=1", "no_such_key");
 }
 
