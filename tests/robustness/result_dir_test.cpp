@@ -1,6 +1,10 @@
 // One writer per result directory, and a failed command leaves no result directory behind.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <sstream>
 
 #include "common/dir_lock.hpp"
@@ -32,6 +36,52 @@ TEST_CASE("a second writer of a result directory is refused with the holder's pi
     ws.expectRefused("run exp.json --out o --resume " + std::string(kTinyRun), pid);
   }
   CHECK_FALSE(robustness::fs::exists(ws.file("o/.lock")));  // released: the holder removes its lock file
+}
+
+// A batch killed with -9 while it forks a run child: the child still has the lock's descriptor for a moment
+// (it closes it first thing) while the file names the dead batch. --resume right after the kill waited for
+// nothing and was refused, naming a dead pid (seen in "kill -9 at any moment then resume").
+TEST_CASE("a lock left to a dying child of a dead holder is waited for but a live holder is refused at once") {
+  Workspace ws;
+  const std::string dir = ws.file("o");
+  robustness::fs::create_directories(dir);
+  const pid_t dead = ::fork();  // a pid that is certainly gone once reaped
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  int ready[2];
+  REQUIRE(::pipe(ready) == 0);
+  const pid_t holder = ::fork();
+  REQUIRE(holder >= 0);
+  if (holder == 0) {  // holds the lock 300 ms under the dead pid's name
+    const int fd = ::open((dir + "/.lock").c_str(), O_RDWR | O_CREAT, 0644);
+    const std::string pid = std::to_string(dead) + "\n";
+    if (fd < 0 || ::flock(fd, LOCK_EX) != 0 || ::write(fd, pid.data(), pid.size()) < 0) ::_exit(1);
+    if (::write(ready[1], "x", 1) != 1) ::_exit(1);
+    ::usleep(300000);
+    ::_exit(0);
+  }
+  char byte = 0;
+  REQUIRE(::read(ready[0], &byte, 1) == 1);
+  CHECK_NOTHROW(common::DirLock::acquire(dir));
+  ::waitpid(holder, nullptr, 0);
+  // The holder alive and named: refused at once, not after a wait.
+  const common::DirLock held = common::DirLock::acquire(dir);
+  const pid_t second = ::fork();
+  if (second == 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      common::DirLock::acquire(dir);
+    } catch (const common::InputError&) {
+      ::_exit(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(500) ? 0 : 2);
+    }
+    ::_exit(1);
+  }
+  int status = -1;
+  ::waitpid(second, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  ::close(ready[0]);
+  ::close(ready[1]);
 }
 
 TEST_CASE("an unrelated folder is not written into") {

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <pthread.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -85,6 +86,7 @@ DirLock DirLock::acquire(const std::string& dir) {
   if (ec) throw OutputError(dir, "cannot create the result directory", ec.value());
   if (!fs::is_directory(dir)) throw InputError({dir, 0, 0, ""}, "exists and is not a directory");
   const std::string lock_path = (fs::path(dir) / kFileName).string();
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (true) {
     const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0) throw OutputError(lock_path, "cannot create the lock file", errno);
@@ -93,6 +95,14 @@ DirLock DirLock::acquire(const std::string& dir) {
       ::close(fd);
       if (error_number != EWOULDBLOCK) throw OutputError(lock_path, "cannot lock", error_number);
       const long pid = holderPid(lock_path);
+      // The holder named in the file is gone, yet the lock is held: a run child it forked still has the
+      // descriptor, for the moment between fork() and closing it (a kill -9 of the batch then leaves the
+      // child to notice alone). It lets go within milliseconds; wait for that rather than refuse.
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH &&
+          std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        continue;
+      }
       throw InputError({dir, 0, 0, ""}, "in use by another harness process (pid " +
                                             (pid > 0 ? std::to_string(pid) : std::string("unknown")) +
                                             "): one writer per result directory; wait for it or choose another --out");
