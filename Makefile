@@ -7,7 +7,7 @@ WERROR ?= $(if $(CI),ON,OFF)
 EXPERIMENT ?= experiments/peg_ring.json
 RUN_OUT ?= out/peg_ring
 
-.PHONY: deps configure build run test bench sanitize format clean
+.PHONY: deps configure build run test bench sanitize fuzz format clean
 
 deps:
 	@scripts/install-deps
@@ -35,6 +35,10 @@ sanitize: deps
 	  -DSKILL_PCH=OFF -DSKILL_WERROR=$(WERROR) >/dev/null
 	@cmake --build build/asan -j $(JOBS)
 	@cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+# The libFuzzer targets (tests/fuzz; clang, ASan + UBSan, tree build/fuzz), FUZZ_SECONDS each (default 60).
+fuzz: deps
+	@scripts/fuzz $(FUZZ_SECONDS)
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

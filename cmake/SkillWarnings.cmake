@@ -8,7 +8,12 @@ function(skill_set_warnings target)
   endif()
 endfunction()
 
-if(SKILL_SANITIZE)
+if(SKILL_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link its main (-fsanitize=fuzzer).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SKILL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
