@@ -6,6 +6,7 @@
 #include "dmp/fit.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
+#include "harness/enum_flag.hpp"
 
 namespace harness {
 namespace {
@@ -65,10 +66,10 @@ void addFitCommand(CLI::App& app) {
   cmd->add_option("DEMO", opt->demos, "Demonstration CSV files (t,x,y,z)")->required();
   cmd->add_option("--out", opt->out, "Skill file to write (JSON)")->required()->check(nonEmptyPath());
   cmd->add_option("--variant", opt->variant, "DMP variant (default modified)")
-      ->check(CLI::IsMember({"classic", "rotation", "modified"}));
+      ->transform(enumFlag(dmp::kVariantNames));
   cmd->add_option("--basis", opt->basis, "Basis functions per dimension (default 30)");
   cmd->add_option("--method", opt->method, "Fitting method (default ceres)")
-      ->check(CLI::IsMember({"lwr", "ceres", "ceres-trajectory"}));
+      ->transform(enumFlag(dmp::kFitMethodNames));
   cmd->add_option("--regularization", opt->regularization, "Tikhonov weight lambda (default 1e-6)");
   cmd->add_option("--huber", opt->huber, "Huber threshold on the forcing residual, m (ceres; 0 = off)");
   cmd->add_option("--smoothing", opt->smoothing_s, "Savitzky-Golay window, s (0 = 5% of the demo)");

@@ -10,6 +10,7 @@
 #include "dmp/rollout.hpp"
 #include "dmp/skill_file.hpp"
 #include "harness/commands.hpp"
+#include "harness/enum_flag.hpp"
 
 namespace harness {
 namespace {
@@ -106,9 +107,8 @@ void addRolloutCommand(CLI::App& app) {
   cmd->add_option("--tau", opt->tau_s, "Duration in seconds (default: the demo's)");
   cmd->add_option("--dt", opt->dt_s, "Integration step in seconds (default 0.001)");
   cmd->add_option("--variant", opt->variant, "Override the skill's variant")
-      ->check(CLI::IsMember({"classic", "rotation", "modified"}));
-  cmd->add_option("--integrator", opt->integrator, "rk4 (default) or semi-implicit-euler")
-      ->check(CLI::IsMember({"rk4", "semi-implicit-euler"}));
+      ->transform(enumFlag(dmp::kVariantNames));
+  cmd->add_option("--integrator", opt->integrator, "Integrator (default rk4)")->transform(enumFlag(dmp::kIntegratorNames));
   cmd->add_flag("--run-on", opt->run_on, "Continue past tau until the goal is reached (1e-4 m)");
   cmd->callback([opt] { runRollout(*opt); });
 }

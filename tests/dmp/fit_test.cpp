@@ -75,7 +75,7 @@ TEST_CASE("lwr weights are the closed form of locally weighted regression") {
   CHECK(error < 1e-13);
 }
 
-TEST_CASE("ceres-trajectory has a lower position rmse than lwr on noisy demos") {
+TEST_CASE("ceres_trajectory has a lower position rmse than lwr on noisy demos") {
   const dmp::Demo clean = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 300);
   const dmp::Demo noisy = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 300, 1e-3, 42);
   const dmp::SkillSpec lwr = fit({noisy}, FitMethod::lwr), trajectory = fit({noisy}, FitMethod::ceres_trajectory);
@@ -86,7 +86,7 @@ TEST_CASE("ceres-trajectory has a lower position rmse than lwr on noisy demos") 
   CHECK(trajectory_truth < lwr_truth);
 }
 
-TEST_CASE("ceres-trajectory has a lower position rmse than lwr on coarsely sampled demos") {
+TEST_CASE("ceres_trajectory has a lower position rmse than lwr on coarsely sampled demos") {
   const dmp::Demo coarse = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 15);
   const dmp::Demo dense = dmp_test::minJerkDemo(dmp_test::arcKnots(), 1.0, 400);
   const dmp::SkillSpec lwr = fit({coarse}, FitMethod::lwr), trajectory = fit({coarse}, FitMethod::ceres_trajectory);

@@ -3,20 +3,20 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace bls {
+#include "common/enum_names.hpp"
 
-const char* toString(UpdateMethod method) {
-  switch (method) {
-    case UpdateMethod::greville: return "greville";
-    case UpdateMethod::recursive_ridge: return "recursive_ridge";
-  }
-  return "?";
-}
+namespace bls {
+namespace {
+
+constexpr common::EnumNames<UpdateMethod, 2> kUpdateMethodNames{
+    {{UpdateMethod::greville, "greville"}, {UpdateMethod::recursive_ridge, "recursive_ridge"}}};
+
+}  // namespace
+
+const char* toString(UpdateMethod method) { return common::enumName(kUpdateMethodNames, method); }
 
 UpdateMethod updateMethodFromString(const std::string& name) {
-  if (name == "greville") return UpdateMethod::greville;
-  if (name == "recursive_ridge") return UpdateMethod::recursive_ridge;
-  throw std::invalid_argument("bls update method '" + name + "': expected greville or recursive_ridge");
+  return common::parseEnumOrThrow(kUpdateMethodNames, name, "bls update method");
 }
 
 void Config::validate() const {
@@ -48,8 +48,7 @@ Config configFromJson(const common::JsonReader& reader) {
     c.seed = seed.get<std::uint64_t>();
   }
   c.standardize_inputs = reader.boolean("standardize_inputs", c.standardize_inputs);
-  c.update = updateMethodFromString(
-      reader.oneOf("update", {"greville", "recursive_ridge"}, toString(c.update)));
+  c.update = common::readEnum(reader, "update", kUpdateMethodNames, c.update);
   c.sparse_autoencoder = reader.boolean("sparse_autoencoder", c.sparse_autoencoder);
   c.lasso_weight = reader.nonNegative("lasso_weight", c.lasso_weight);
   c.lasso_iterations = static_cast<int>(reader.integerInRange("lasso_iterations", 1, 100000, c.lasso_iterations));

@@ -33,7 +33,7 @@ void checkOptions(const FitOptions& o) {
 
 // The basis count sizes every fit's matrices, and bases beyond the samples are constrained by the
 // regularization alone: the shortest demo bounds it (but a coarse demo may still take the usual 30 to
-// 100, which ceres-trajectory fits through the integrated path).
+// 100, which ceres_trajectory fits through the integrated path).
 void checkBasisCount(const FitOptions& o, const std::vector<Demo>& demos) {
   Eigen::Index fewest = demos.front().t_s.size();
   for (const Demo& demo : demos) fewest = std::min(fewest, demo.t_s.size());
@@ -64,20 +64,9 @@ void checkDemos(const std::vector<Demo>& demos) {
 
 }  // namespace
 
-const char* toString(FitMethod method) {
-  switch (method) {
-    case FitMethod::lwr: return "lwr";
-    case FitMethod::ceres: return "ceres";
-    case FitMethod::ceres_trajectory: return "ceres-trajectory";
-  }
-  return "?";
-}
-
+const char* toString(FitMethod method) { return common::enumName(kFitMethodNames, method); }
 FitMethod parseFitMethod(const std::string& name) {
-  if (name == "lwr") return FitMethod::lwr;
-  if (name == "ceres") return FitMethod::ceres;
-  if (name == "ceres-trajectory") return FitMethod::ceres_trajectory;
-  throw std::invalid_argument("unknown fit method '" + name + "' (expected lwr, ceres or ceres-trajectory)");
+  return common::parseEnumOrThrow(kFitMethodNames, name, "fit method");
 }
 
 std::vector<DemoFitReport> evaluateFit(const SkillSpec& spec, const std::vector<PreparedDemo>& demos,

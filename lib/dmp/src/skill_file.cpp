@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "dmp/fit.hpp"
 
 namespace dmp {
 namespace {
@@ -74,7 +75,7 @@ SkillSpec skillFromJson(const Json& document, const std::string& source) {
   SkillSpec spec;
   if (root.oneOf("kind", {"skill"}) != "skill") throw root.error("kind", "expected 'skill'");
   root.integerInRange("format_version", 1, 1);
-  spec.variant = parseVariant(root.oneOf("variant", {"classic", "rotation", "modified"}));
+  spec.variant = common::readEnum(root, "variant", kVariantNames);
   spec.columns = root.strings("columns");
   const auto D = static_cast<Eigen::Index>(spec.columns.size());
   if (D < 1) throw root.error("columns", "need at least one dimension name");
@@ -104,7 +105,7 @@ SkillSpec skillFromJson(const Json& document, const std::string& source) {
     return spec;
   }
   const JsonReader fit = root.object("fit");
-  spec.fit.method = fit.oneOf("method", {"lwr", "ceres", "ceres-trajectory"});
+  spec.fit.method = toString(common::readEnum(fit, "method", kFitMethodNames));
   spec.fit.regularization = fit.nonNegative("regularization");
   spec.fit.huber_delta = fit.nonNegative("huber_delta");
   spec.fit.smoothing_window_s = fit.nonNegative("smoothing_window_s");

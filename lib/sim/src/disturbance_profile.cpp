@@ -1,6 +1,14 @@
 #include "sim/disturbance_profile.hpp"
 
+#include "common/enum_names.hpp"
+
 namespace sim {
+namespace {
+
+constexpr common::EnumNames<Disturbance::Kind, 2> kDisturbanceKindNames{
+    {{Disturbance::Kind::force, "force"}, {Disturbance::Kind::drag, "drag"}}};
+
+}  // namespace
 
 std::vector<Disturbance> parseDisturbanceProfile(const common::Json& document, const std::string& source) {
   if (!document.is_object()) throw common::InputError({source, 0, 0, ""}, "expected a JSON object");
@@ -10,7 +18,7 @@ std::vector<Disturbance> parseDisturbanceProfile(const common::Json& document, c
   std::vector<Disturbance> out;
   for (const auto& e : root.objects("events")) {
     Disturbance d;
-    d.kind = e.oneOf("type", {"force", "drag"}) == "force" ? Disturbance::Kind::force : Disturbance::Kind::drag;
+    d.kind = common::readEnum(e, "type", kDisturbanceKindNames);
     d.start_s = e.nonNegative("start_s");
     d.duration_s = e.positive("duration_s");
     d.torque_nm = e.vector("torque_nm", 3, Eigen::Vector3d::Zero());

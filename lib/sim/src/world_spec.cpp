@@ -5,12 +5,19 @@
 #include <sstream>
 
 #include "camera_parse.hpp"
+#include "common/enum_names.hpp"
 #include "robot/robot_spec.hpp"
 
 namespace sim {
 namespace {
 
 using common::JsonReader;
+
+constexpr common::EnumNames<ToolType, 3> kToolTypeNames{
+    {{ToolType::peg, "peg"}, {ToolType::wiper, "wiper"}, {ToolType::sphere, "sphere"}}};
+constexpr common::EnumNames<ContactModel, 3> kContactModelNames{{{ContactModel::rigid, "rigid"},
+                                                                 {ContactModel::linear, "linear"},
+                                                                 {ContactModel::hunt_crossley, "hunt_crossley"}}};
 
 Eigen::Vector3d vec3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
   return r.vector(key, 3, fallback);
@@ -93,8 +100,7 @@ RingSpec parseRing(const JsonReader& r) {
 
 ToolSpec parseTool(const JsonReader& r) {
   ToolSpec t;
-  const std::string type = r.oneOf("type", {"peg", "wiper", "sphere"});
-  t.type = type == "peg" ? ToolType::peg : type == "wiper" ? ToolType::wiper : ToolType::sphere;
+  t.type = common::readEnum(r, "type", kToolTypeNames);
   if (t.type == ToolType::peg) {
     t.diameter_m = r.positive("diameter_m", t.diameter_m);
     t.length_m = r.positive("length_m", t.length_m);
@@ -139,9 +145,7 @@ void parseSections(const JsonReader& root, WorldSpec& w) {
   }
   if (root.has("contact")) {
     const auto r = root.object("contact");
-    const std::string model = r.oneOf("model", {"rigid", "linear", "hunt_crossley"}, "linear");
-    w.contact.model = model == "rigid" ? ContactModel::rigid
-                      : model == "linear" ? ContactModel::linear : ContactModel::hunt_crossley;
+    w.contact.model = common::readEnum(r, "model", kContactModelNames, ContactModel::linear);
     w.contact.margin_m = r.inRange("margin_m", 1e-6, 2e-4, w.contact.margin_m);
     w.contact.hc_exponent = r.inRange("hc_exponent", 1.0, 3.0, w.contact.hc_exponent);
     w.contact.hc_min_penetration_m = r.inRange("hc_min_penetration_m", 1e-9, 1e-3, w.contact.hc_min_penetration_m);
@@ -195,14 +199,7 @@ void checkMaterial(const JsonReader& root, const WorldSpec& w, const std::string
 
 }  // namespace
 
-const char* toString(ContactModel model) {
-  switch (model) {
-    case ContactModel::rigid: return "rigid";
-    case ContactModel::linear: return "linear";
-    case ContactModel::hunt_crossley: return "hunt_crossley";
-  }
-  return "?";
-}
+const char* toString(ContactModel model) { return common::enumName(kContactModelNames, model); }
 
 RobotSpec readRobotFile(const std::string& path) {
   const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();

@@ -2,22 +2,24 @@
 
 #include <sstream>
 
+#include "common/enum_names.hpp"
+
 namespace tasks {
 namespace {
 
-
-PolicyType parsePolicyType(const common::JsonReader& r) {
-  const std::string t = r.oneOf("type", {"bls", "bls_rr", "bls_frozen", "spiral", "random"});
-  if (t == "bls") return PolicyType::Bls;
-  if (t == "bls_rr") return PolicyType::BlsRecursiveRidge;
-  if (t == "bls_frozen") return PolicyType::BlsFrozen;
-  if (t == "spiral") return PolicyType::Spiral;
-  return PolicyType::Random;
-}
+constexpr common::EnumNames<PolicyType, 5> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
+                                                             {PolicyType::BlsRecursiveRidge, "bls_rr"},
+                                                             {PolicyType::BlsFrozen, "bls_frozen"},
+                                                             {PolicyType::Spiral, "spiral"},
+                                                             {PolicyType::Random, "random"}}};
+constexpr common::EnumNames<DisturbanceSpec::Type, 3> kDisturbanceTypeNames{
+    {{DisturbanceSpec::Type::FlangePush, "flange_push"},
+     {DisturbanceSpec::Type::RingBump, "ring_bump"},
+     {DisturbanceSpec::Type::SensorDrift, "sensor_drift"}}};
 
 PolicySpec parsePolicy(const common::JsonReader& r) {
   PolicySpec p;
-  p.type = parsePolicyType(r);
+  p.type = common::readEnum(r, "type", kPolicyTypeNames);
   if (r.has("bls")) {
     const auto b = r.object("bls");
     for (const char* derived : {"update", "seed"})
@@ -83,22 +85,19 @@ SensingSpec parseSensing(const common::JsonReader& r) {
 
 DisturbanceSpec parseDisturbance(const common::JsonReader& r) {
   DisturbanceSpec d;
-  const std::string type = r.oneOf("type", {"flange_push", "ring_bump", "sensor_drift"});
+  d.type = common::readEnum(r, "type", kDisturbanceTypeNames);
   d.first = static_cast<int>(r.integerInRange("first", 0, 1000000, 0));
   d.every = static_cast<int>(r.integerInRange("every", 1, 1000000, 1));
-  if (type == "flange_push") {
-    d.type = DisturbanceSpec::Type::FlangePush;
+  if (d.type == DisturbanceSpec::Type::FlangePush) {
     d.attempt = static_cast<int>(r.integerInRange("attempt", 1, 10000, 1));
     d.start_s = r.nonNegative("start_s", 0.0);
     d.duration_s = r.positive("duration_s");
     d.force_n = r.vector("force_n", 3);
-  } else if (type == "ring_bump") {
-    d.type = DisturbanceSpec::Type::RingBump;
+  } else if (d.type == DisturbanceSpec::Type::RingBump) {
     d.attempt = static_cast<int>(r.integerInRange("attempt", 1, 10000, 1));
     d.displacement_m = r.vector("displacement_m", 3);
     if (d.displacement_m.norm() > 0.02) throw r.error("displacement_m", "a bump of more than 20 mm moves the ring off the task");
   } else {
-    d.type = DisturbanceSpec::Type::SensorDrift;
     d.rate_per_s = r.vector("rate_per_s", 6);
   }
   r.finish();
@@ -126,25 +125,9 @@ TableSpec parseTable(const common::JsonReader& r) {
 
 }  // namespace
 
-const char* policyTypeName(PolicyType type) {
-  switch (type) {
-    case PolicyType::Bls: return "bls";
-    case PolicyType::BlsRecursiveRidge: return "bls_rr";
-    case PolicyType::BlsFrozen: return "bls_frozen";
-    case PolicyType::Spiral: return "spiral";
-    case PolicyType::Random: return "random";
-  }
-  return "?";
-}
+const char* policyTypeName(PolicyType type) { return common::enumName(kPolicyTypeNames, type); }
 
-const char* disturbanceTypeName(DisturbanceSpec::Type type) {
-  switch (type) {
-    case DisturbanceSpec::Type::FlangePush: return "flange_push";
-    case DisturbanceSpec::Type::RingBump: return "ring_bump";
-    case DisturbanceSpec::Type::SensorDrift: return "sensor_drift";
-  }
-  return "?";
-}
+const char* disturbanceTypeName(DisturbanceSpec::Type type) { return common::enumName(kDisturbanceTypeNames, type); }
 
 int ExperimentSpec::totalInsertions() const {
   return std::max(trials.insertions, table.checkpoints.back() + table.window);

@@ -9,11 +9,13 @@
 //          closed form; identical to the usual w_l = sum psi s f / sum psi s^2 for a single demo)
 //   ceres: min_W sum_t rho(|f_t - M_t s phi(s_t) W|^2) + lambda n |W|^2 with rho = Huber(delta) or the
 //          identity (ceres::DynamicAutoDiffCostFunction, one residual block per sample, warm start lwr)
-//   ceres-trajectory: min_W sum_i sum_t |x_i(t; W) - x_demo_i(t)|^2 + lambda n |W - W_0|^2 / k^2, where
+//   ceres_trajectory: min_W sum_i sum_t |x_i(t; W) - x_demo_i(t)|^2 + lambda n |W - W_0|^2 / k^2, where
 //          x_i(t; W) is the RK4 rollout itself (autodiff through the integrator), W_0 the ceres fit.
 // Every method reports per-demo position RMSE and maximum error of the final rollout vs the raw demo.
 #include <string>
 #include <vector>
+
+#include "common/enum_names.hpp"
 
 #include "dmp/demo.hpp"
 #include "dmp/skill_spec.hpp"
@@ -21,6 +23,11 @@
 namespace dmp {
 
 enum class FitMethod { lwr, ceres, ceres_trajectory };
+/// "ceres-trajectory" is an older spelling, still read (skill files written before it was renamed).
+inline constexpr common::EnumNames<FitMethod, 4> kFitMethodNames{{{FitMethod::lwr, "lwr"},
+                                                                  {FitMethod::ceres, "ceres"},
+                                                                  {FitMethod::ceres_trajectory, "ceres_trajectory"},
+                                                                  {FitMethod::ceres_trajectory, "ceres-trajectory"}}};
 const char* toString(FitMethod method);
 FitMethod parseFitMethod(const std::string& name);  ///< throws std::invalid_argument
 

@@ -31,7 +31,7 @@ struct SolverReport {
 };
 
 struct FitReport {
-  std::string method;             ///< "lwr" | "ceres" | "ceres-trajectory"
+  std::string method;             ///< a FitMethod name: "lwr" | "ceres" | "ceres_trajectory"
   double regularization = 0;      ///< Tikhonov weight lambda
   double huber_delta = 0;         ///< 0 = plain least squares
   double smoothing_window_s = 0;  ///< Savitzky-Golay window used on the demos

@@ -1,9 +1,13 @@
 #include "tasks/wiping/wiping_spec.hpp"
 
+#include "common/enum_names.hpp"
 #include "sim/world_spec.hpp"
 
 namespace tasks::wiping {
 namespace {
+
+constexpr common::EnumNames<PerceptionSource, 2> kPerceptionSourceNames{
+    {{PerceptionSource::camera, "camera"}, {PerceptionSource::oracle, "oracle"}}};
 
 Eigen::Vector2d vector2(const common::JsonReader& r, const std::string& key, const Eigen::Vector2d& fallback) {
   return r.vector(key, 2, fallback);
@@ -68,8 +72,7 @@ DragSpec parseDrag(const common::JsonReader& r) {
 
 PerceptionSpec parsePerception(const common::JsonReader& r) {
   PerceptionSpec p;
-  p.source = r.oneOf("source", {"camera", "oracle"}, "camera") == "camera" ? PerceptionSource::camera
-                                                                           : PerceptionSource::oracle;
+  p.source = common::readEnum(r, "source", kPerceptionSourceNames, PerceptionSource::camera);
   DetectionSpec& d = p.detection;
   d.plane_inlier_m = r.inRange("plane_inlier_m", 1e-4, 0.1, d.plane_inlier_m);
   d.plane_iterations = static_cast<int>(r.integerInRange("plane_iterations", 1, 20, d.plane_iterations));
