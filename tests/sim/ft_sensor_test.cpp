@@ -110,3 +110,35 @@ TEST_CASE("sensor noise is seeded from the run seed", "[sim][sensor]") {
   CHECK(noiseAt(3) == noiseAt(3));
   CHECK(noiseAt(3) != noiseAt(4));
 }
+
+TEST_CASE("sensor bias drifts as a random walk of the configured rate", "[sim][sensor]") {
+  // Hanging in free air without noise, the reading minus the true wrench is the bias alone: its increments
+  // over 10 ms must have variance σ_w² · 10 ms on every axis (400 increments: ±21 % is 3 standard errors).
+  const double walk_f = 0.05, walk_t = 0.002;
+  const auto spec = sim_test::pegRing({"sensor.bias_walk_force_n_per_sqrt_s=" + std::to_string(walk_f),
+                                       "sensor.bias_walk_torque_nm_per_sqrt_s=" + std::to_string(walk_t),
+                                       "sensor.bias=[0.1,0,0,0,0,0]"});
+  sim::World world(spec, 5);
+  world.resetFlange(tilted({0.3, 0.2, 0.3}, 0.0, {0, 0, 1}));
+  sim_test::run(world, 0.3);  // at rest: the held sample and the true wrench of a step agree
+  constexpr int kBlocks = 400, kSteps = 10;
+  Eigen::Matrix<double, 6, 1> previous = world.sensorWrench() - world.trueSensorWrench(), sum_sq;
+  sum_sq.setZero();
+  for (int b = 0; b < kBlocks; ++b) {
+    for (int s = 0; s < kSteps; ++s) world.step();
+    const Eigen::Matrix<double, 6, 1> bias = world.sensorWrench() - world.trueSensorWrench();
+    sum_sq += (bias - previous).cwiseAbs2();
+    previous = bias;
+  }
+  const double lag_s = kSteps * spec.dt_s;
+  for (int i = 0; i < 6; ++i) {
+    const double expected = std::pow(i < 3 ? walk_f : walk_t, 2) * lag_s;
+    INFO("axis " << i);
+    CHECK(sum_sq[i] / kBlocks == Approx(expected).epsilon(0.21));
+  }
+  // Off, the bias is the configured constant.
+  sim::World still(sim_test::pegRing({"sensor.bias=[0.1,0,0,0,0,0]"}), 5);
+  sim_test::run(still, 0.2);
+  CHECK((still.sensorWrench() - still.trueSensorWrench() - (Eigen::Matrix<double, 6, 1>() << 0.1, 0, 0, 0, 0, 0).finished())
+            .norm() < 1e-12);
+}

@@ -10,8 +10,17 @@ namespace sim_test {
 
 inline std::string worldPath(const std::string& name) { return std::string(SKILL_SOURCE_DIR) + "/worlds/" + name; }
 
+/// worlds/peg_ring.json has a realistic F/T sensor (noise, drifting bias); the physics tests read the wrench
+/// through an ideal one, and a test's own overrides come after these (ft_sensor_test sets its noise).
+inline std::vector<std::string> idealSensor(const std::vector<std::string>& overrides) {
+  std::vector<std::string> all = {"sensor.force_noise_std_n=0", "sensor.torque_noise_std_nm=0",
+                                  "sensor.bias_walk_force_n_per_sqrt_s=0", "sensor.bias_walk_torque_nm_per_sqrt_s=0"};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return all;
+}
+
 inline sim::WorldSpec pegRing(const std::vector<std::string>& overrides = {}) {
-  return sim::loadWorldSpec(worldPath("peg_ring.json"), overrides);
+  return sim::loadWorldSpec(worldPath("peg_ring.json"), idealSensor(overrides));
 }
 
 inline common::Json worldJson(const std::string& name) { return common::readJsonFile(worldPath(name)); }
@@ -23,7 +32,7 @@ inline sim::WorldSpec sphereOnTable(const std::vector<std::string>& overrides = 
   doc.erase("ring");
   doc["tool"] = {{"type", "sphere"}, {"diameter_m", 0.02}, {"mass_kg", 0.1}, {"material", "steel"}};
   doc["flange"]["start_position_m"] = {0.5, 0.0, 0.021};  // sphere 1 mm above the table
-  for (const auto& o : overrides) common::applyOverride(doc, o);
+  for (const auto& o : idealSensor(overrides)) common::applyOverride(doc, o);
   return sim::parseWorldSpec(doc, "sphereOnTable");
 }
 

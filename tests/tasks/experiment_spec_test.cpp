@@ -44,6 +44,16 @@ TEST_CASE("world_overrides in the experiment apply to its world before --set doe
   CHECK(moved.world_document.at("contact").at("model") == "hunt_crossley");
 }
 
+TEST_CASE("torque_direction's step defaults to the calibration radius") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(dir);
+  const auto by_default =
+      tasks::loadExperimentSpec(path, {"policy.type=torque_direction", "policy.calibration_radius_m=0.003"});
+  CHECK(by_default.policy.type == tasks::PolicyType::TorqueDirection);
+  CHECK(by_default.policy.torque_step_m == 0.003);
+  CHECK(tasks::loadExperimentSpec(path, {"policy.torque_step_m=0.0011"}).policy.torque_step_m == 0.0011);
+}
+
 TEST_CASE("bad experiment input names the file and the key") {
   test_support::TempDir dir;
   const auto expect = [&](const std::string& extra, const std::vector<std::string>& sets, const std::string& what) {

@@ -1,8 +1,7 @@
-// A short peg-ring run end to end (Bullet, BT, DMP skills, the default experiment with the exact recursive-ridge
-// BLS update): the force decision agrees with the ground truth, the run's learning is exactly "relabel
-// (§III.B.4) then update", and the updates make the model better at attempts it has not learned from.
-// (bls_rr rather than the default Greville update: in the reference results Greville's learning is the weaker
-// and less consistent one across seeds; results/peg_ring/README.md.)
+// A short peg-ring run end to end (Bullet, BT, DMP skills, the default experiment: realistic sensor and robot),
+// once with the paper's Greville update (`bls`) and once with the exact recursive ridge (`bls_rr`): the force
+// decision agrees with the ground truth, the run's learning is exactly "relabel (§III.B.4) then update", and
+// the updates make the model better at attempts it has not learned from.
 #include <catch2/catch.hpp>
 
 #include "common/random.hpp"
@@ -23,16 +22,23 @@ struct ShortRun {
   RunLog log;
 };
 
+ShortRun makeRun(const std::string& policy) {
+  ShortRun r;
+  r.spec = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+                                     {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
+                                      "table.window=" + std::to_string(kInsertions), "policy.type=" + policy});
+  runPegRing(r.spec, policy, 1,
+             {[&](const RunHeader& h) { r.log.header = h; }, [&](const TrialRecord& t) { r.log.trials.push_back(t); }});
+  return r;
+}
+
 const ShortRun& shortRun() {
-  static const ShortRun run = [] {
-    ShortRun r;
-    r.spec = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
-                                       {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
-                                        "table.window=" + std::to_string(kInsertions), "policy.type=bls_rr"});
-    runPegRing(r.spec, "bls", 1,
-               {[&](const RunHeader& h) { r.log.header = h; }, [&](const TrialRecord& t) { r.log.trials.push_back(t); }});
-    return r;
-  }();
+  static const ShortRun run = makeRun("bls_rr");
+  return run;
+}
+
+const ShortRun& grevilleRun() {
+  static const ShortRun run = makeRun("bls");
   return run;
 }
 
@@ -93,17 +99,10 @@ TEST_CASE("peg ring run learns exactly the relabelled attempts") {
   }
 }
 
-TEST_CASE("peg ring bls updates keep the prediction error on attempts not learned from within the label noise") {
-  // Frozen (calibration only) against learned from the first 20 insertions, both scored on the failed
-  // attempts of the last 10, which neither has learned from, against the true vector to the hole (which
-  // the policy never sees; its labels p* - p_i are off by up to the clearance).
-  // With the flat peg end (lib/sim: the wrench now carries the distance) the calibration alone predicts
-  // within 0.8-1.5 mm, and 20 insertions of relabelled attempts do not beat it: measured over seeds 1-6,
-  // frozen 1.13/1.53/1.31/1.21/1.13/1.22 mm, learned 1.30/1.35/1.29/1.27/1.33/1.32 mm (bls_rr; Greville
-  // alike); on the portable random streams seed 1 gives frozen 0.86 mm, learned 1.37 mm. The learned model
-  // sits at the labels' noise (p* is anywhere within the 1 mm clearance), so the property checked is that
-  // learning stays within that noise, not a ratio to a calibration that may be luckier than the noise.
-  const auto& run = shortRun();
+// Frozen (calibration only) against learned from the first 20 insertions, both scored on the failed
+// attempts of the last 10, which neither has learned from, against the true vector to the hole (which
+// the policy never sees; its labels p* - p_i are off by up to the clearance).
+static void checkHeldOutGain(const ShortRun& run) {
   BlsPolicy frozen(run.spec.policy, common::mixSeed(1, 1)), learned(run.spec.policy, common::mixSeed(1, 1));
   frozen.calibrate(calibrationSamples(run.log.header));
   learned.calibrate(calibrationSamples(run.log.header));
@@ -120,6 +119,15 @@ TEST_CASE("peg ring bls updates keep the prediction error on attempts not learne
     }
   REQUIRE(n >= 10);
   INFO(n << " held-out attempts; mean error frozen " << before / n * 1e3 << " mm, learned " << after / n * 1e3 << " mm");
-  CHECK(before / n < 0.0016);
-  CHECK(after / n < 0.0016);
+  CHECK(after < 0.9 * before);
+}
+
+TEST_CASE("peg ring bls_rr updates reduce the prediction error on attempts not learned from") {
+  checkHeldOutGain(shortRun());
+}
+
+TEST_CASE("peg ring greville updates reduce the prediction error on attempts not learned from") {
+  const auto& run = grevilleRun();
+  for (const auto& t : run.log.trials) CHECK(t.success);
+  checkHeldOutGain(run);
 }

@@ -33,9 +33,11 @@ TrialRecord randomTrial(common::Random& rng, int insertion) {
     a.has_prediction = i == 0;
     a.prediction_m = {rng.normal(0.0, 1.0), rng.normal(0.0, 1.0)};
     a.end_time_s = 0.1 * i + rng.normal(0.0, 1.0) * 1e-9;
+    if (i == 1) a.flange_error_m = {rng.normal() * 1e-5, rng.normal() * 1e-5, rng.normal() * 1e-5};
     t.attempt_log.push_back(a);
   }
   t.disturbances.push_back({"flange_push", 2, 0.25, Eigen::Vector3d(1.0 / 3, 0, -2)});
+  if (insertion % 2 == 1) t.grasp = {{g(rng) * 1e-4, g(rng) * 1e-4}, {g(rng) * 1e-3, g(rng) * 1e-3}};
   t.model_samples = 17;
   t.steps = 12345;
   t.sim_time_s = 12.345000000000001;
@@ -55,6 +57,7 @@ TEST_CASE("run records round trip bit exactly through the jsonl writer") {
   h.policy = "bls";
   h.calibration.push_back({Eigen::Vector2d(0.002, 0), Wrench::Constant(1.0 / 7)});
   h.success_wrench = Wrench::Constant(-2.0 / 3);
+  h.calibration_grasp = {{1e-4 / 3, 0}, {0, -2e-3 / 7}};
   std::vector<TrialRecord> trials;
   {
     RunLogWriter w(dir.file("r.jsonl"));
@@ -69,12 +72,16 @@ TEST_CASE("run records round trip bit exactly through the jsonl writer") {
   CHECK(log.header.run_id == "policy.type=bls-seed12");
   CHECK(log.header.success_wrench == h.success_wrench);
   CHECK(log.header.calibration[0].wrench == h.calibration[0].wrench);
+  CHECK(toJson(log.header).dump() == toJson(h).dump());
+  CHECK(log.header.calibration_grasp.tilt_rad == h.calibration_grasp.tilt_rad);
   REQUIRE(log.trials.size() == trials.size());
   for (std::size_t i = 0; i < trials.size(); ++i) {
     CHECK(toJson(log.trials[i]).dump() == toJson(trials[i]).dump());
+    CHECK(log.trials[i].grasp.offset_m == trials[i].grasp.offset_m);
     for (std::size_t k = 0; k < 3; ++k) {
       CHECK(log.trials[i].attempt_log[k].wrench == trials[i].attempt_log[k].wrench);  // bitwise doubles
       CHECK(log.trials[i].attempt_log[k].end_time_s == trials[i].attempt_log[k].end_time_s);
+      CHECK(log.trials[i].attempt_log[k].flange_error_m == trials[i].attempt_log[k].flange_error_m);
     }
   }
 }

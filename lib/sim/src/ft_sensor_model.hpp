@@ -1,6 +1,7 @@
 #pragma once
 // What a real 6-axis F/T sensor does to the true wrench: sample-and-hold at its own rate, add a
-// constant bias and white Gaussian noise, then a first-order low-pass (its DSP filter).
+// bias (constant, or drifting as a random walk) and white Gaussian noise, then a first-order low-pass
+// (its DSP filter).
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -26,6 +27,7 @@ class FtSensorModel {
   double next_sample_s_ = 0.0;
   bool started_ = false;
   common::Random rng_;
+  Vector6d bias_;  ///< the current bias: spec.bias plus the walk so far
   Vector6d output_ = Vector6d::Zero();
 };
 

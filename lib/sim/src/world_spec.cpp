@@ -158,6 +158,10 @@ void parseSections(const JsonReader& root, WorldSpec& w) {
     w.sensor.force_noise_std_n = r.nonNegative("force_noise_std_n", w.sensor.force_noise_std_n);
     w.sensor.torque_noise_std_nm = r.nonNegative("torque_noise_std_nm", w.sensor.torque_noise_std_nm);
     w.sensor.bias = r.vector("bias", 6, w.sensor.bias);
+    w.sensor.bias_walk_force_n_per_sqrt_s =
+        r.inRange("bias_walk_force_n_per_sqrt_s", 0.0, 100.0, w.sensor.bias_walk_force_n_per_sqrt_s);
+    w.sensor.bias_walk_torque_nm_per_sqrt_s =
+        r.inRange("bias_walk_torque_nm_per_sqrt_s", 0.0, 10.0, w.sensor.bias_walk_torque_nm_per_sqrt_s);
     w.sensor.lowpass_cutoff_hz = r.nonNegative("lowpass_cutoff_hz", w.sensor.lowpass_cutoff_hz);
     w.sensor.tare = r.boolean("tare", w.sensor.tare);
     r.finish();

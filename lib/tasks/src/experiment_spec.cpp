@@ -7,11 +7,13 @@
 namespace tasks {
 namespace {
 
-constexpr common::EnumNames<PolicyType, 5> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
+constexpr common::EnumNames<PolicyType, 7> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
                                                              {PolicyType::BlsRecursiveRidge, "bls_rr"},
                                                              {PolicyType::BlsFrozen, "bls_frozen"},
                                                              {PolicyType::Spiral, "spiral"},
-                                                             {PolicyType::Random, "random"}}};
+                                                             {PolicyType::Random, "random"},
+                                                             {PolicyType::TorqueDirection, "torque_direction"},
+                                                             {PolicyType::Oracle, "oracle"}}};
 constexpr common::EnumNames<DisturbanceSpec::Type, 3> kDisturbanceTypeNames{
     {{DisturbanceSpec::Type::FlangePush, "flange_push"},
      {DisturbanceSpec::Type::RingBump, "ring_bump"},
@@ -35,6 +37,7 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.spiral_pitch_m = r.inRange("spiral_pitch_m", 1e-5, 0.01, p.spiral_pitch_m);
   p.spiral_step_m = r.inRange("spiral_step_m", 1e-5, 0.01, p.spiral_step_m);
   p.max_correction_m = r.inRange("max_correction_m", 1e-4, 0.05, p.max_correction_m);
+  p.torque_step_m = r.inRange("torque_step_m", 1e-5, 0.05, p.calibration_radius_m);
   p.input_scaling = r.oneOf("input_scaling", {"per_newton", "raw"}, p.input_scaling);
   r.finish();
   return p;
@@ -79,8 +82,19 @@ SensingSpec parseSensing(const common::JsonReader& r) {
   s.contact_threshold_n = r.positive("contact_threshold_n", s.contact_threshold_n);
   s.success_threshold_n = r.positive("success_threshold_n", s.success_threshold_n);
   s.torque_length_m = r.positive("torque_length_m", s.torque_length_m);
+  s.filter_window_s = r.inRange("filter_window_s", 0.0, 1.0, s.filter_window_s);
+  s.debounce_s = r.inRange("debounce_s", 0.0, 1.0, s.debounce_s);
   r.finish();
   return s;
+}
+
+RobotSpec parseRobot(const common::JsonReader& r) {
+  RobotSpec b;
+  b.repeatability_m = r.inRange("repeatability_m", 0.0, 0.001, b.repeatability_m);
+  b.grasp_offset_m = r.inRange("grasp_offset_m", 0.0, 0.002, b.grasp_offset_m);
+  b.grasp_tilt_rad = r.inRange("grasp_tilt_rad", 0.0, 0.05, b.grasp_tilt_rad);
+  r.finish();
+  return b;
 }
 
 DisturbanceSpec parseDisturbance(const common::JsonReader& r) {
@@ -152,6 +166,7 @@ ExperimentSpec parseExperimentSpec(const ExperimentSource& source) {
   s.trials = parseTrials(r.object("trials"));
   if (r.has("motion")) s.motion = parseMotion(r.object("motion"));
   if (r.has("sensing")) s.sensing = parseSensing(r.object("sensing"));
+  if (r.has("robot")) s.robot = parseRobot(r.object("robot"));
   s.disturbance_profile = r.string("disturbance_profile", "nominal");
   if (r.has("disturbances"))
     for (const auto& d : r.objects("disturbances")) s.disturbances.push_back(parseDisturbance(d));

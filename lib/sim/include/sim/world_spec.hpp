@@ -93,6 +93,10 @@ struct SensorSpec {
   double force_noise_std_n = 0.0;
   double torque_noise_std_nm = 0.0;
   Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
+  /// The bias drifts as a random walk from `bias` (strain-gauge zero drift): per sample, N(0, σ_w² T) on each
+  /// axis, σ_w in N/√s (forces) and N·m/√s (torques); 0 = a constant bias.
+  double bias_walk_force_n_per_sqrt_s = 0.0;
+  double bias_walk_torque_nm_per_sqrt_s = 0.0;
   double lowpass_cutoff_hz = 0.0;  ///< first-order low-pass; 0 = off
   bool tare = true;                ///< subtract the tool's weight (in the current orientation)
 };

@@ -14,7 +14,8 @@
 
 namespace tasks {
 
-enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random };
+/// `oracle` reads the ring's true centre: a reference floor, never a method (see reference_policies.hpp).
+enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random, TorqueDirection, Oracle };
 const char* policyTypeName(PolicyType type);
 
 struct PolicySpec {
@@ -28,6 +29,9 @@ struct PolicySpec {
   double spiral_pitch_m = 0.001;         ///< radial gap between turns; must be <= the clearance
   double spiral_step_m = 0.001;          ///< arc length between successive spiral probes
   double max_correction_m = 0.008;       ///< learned corrections are clipped to this length (safety)
+  /// `torque_direction`'s fixed step along the torque-implied direction; the file's default is
+  /// calibration_radius_m (the distance of the calibration probes from the centre).
+  double torque_step_m = 0.002;
   /// The BLS input: "per_newton" (default) divides the 6-D wrench by its force magnitude (floored at 1 N),
   /// leaving the contact's geometry (force direction, centre-of-pressure lever arm, m); "raw" feeds the
   /// wrench as measured. Every contact settles at the same press force, so |F| carries no information,
@@ -70,11 +74,27 @@ struct MotionSpec {
 };
 
 /// Sensing as in the paper: contact when |f| > h1, success when |f - f_d| < h2. The wrench distance uses
-/// torques divided by `torque_length_m`, so both halves are in newtons.
+/// torques divided by `torque_length_m`, so both halves are in newtons. The guard and the timeout read the
+/// mean of the last `filter_window_s` of samples, and the guard trips only after that mean has stayed above
+/// h1 for `debounce_s`; the success test reads the mean over the settle window (motion.settle_s / 2).
 struct SensingSpec {
   double contact_threshold_n = 2.0;   ///< h1
   double success_threshold_n = 3.0;   ///< h2
   double torque_length_m = 0.019;
+  double filter_window_s = 0.005;     ///< moving average of the guard and the timeout decision
+  double debounce_s = 0.003;          ///< the guard's crossing must hold this long
+};
+
+/// The robot's own errors, each drawn from the run's seed and logged (0 = off). Commanded flange positions
+/// land with the arm's pose repeatability (ISO 9283 RP, quoted as ± the 3σ radius: N(0, (RP/3)²) per axis,
+/// drawn anew for every commanded point, i.e. each attempt's transfer). The peg sits in the gripper off the
+/// flange axis by an offset uniform in a disk of `grasp_offset_m` and tilted by an angle uniform in
+/// [0, `grasp_tilt_rad`] about a uniformly random horizontal axis: drawn once per insertion (a new grasp),
+/// and once for the whole calibration. The robot does not know any of them.
+struct RobotSpec {
+  double repeatability_m = 0.0;
+  double grasp_offset_m = 0.0;
+  double grasp_tilt_rad = 0.0;
 };
 
 /// An event of a disturbance profile. `every`/`first` select the insertions it hits (insertion index i
@@ -112,6 +132,7 @@ struct ExperimentSpec {
   TrialsSpec trials;
   MotionSpec motion;
   SensingSpec sensing;
+  RobotSpec robot;
   std::vector<DisturbanceSpec> disturbances;
   std::string disturbance_profile = "nominal";
   TableSpec table;

@@ -8,7 +8,12 @@ namespace tasks::peg_ring {
 
 PegRingContext::PegRingContext(const ExperimentSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills,
                                Policy& policy)
-    : spec_(spec), world_spec_(world_spec), skills_(skills), policy_(policy) {
+    : spec_(spec),
+      world_spec_(world_spec),
+      skills_(skills),
+      policy_(policy),
+      filtered_(windowSamples(spec.sensing.filter_window_s, world_spec.dt_s)),
+      guard_debounce_steps_(windowSamples(spec.sensing.debounce_s, world_spec.dt_s)) {
   if (!world_spec.ring) throw std::invalid_argument("peg-ring task: the world has no ring");
   ring_top_z_m_ = sim::nominalRingPose(world_spec).translation().z();
   for (const auto& d : spec.disturbances)
@@ -21,10 +26,14 @@ void PegRingContext::setWorld(std::unique_ptr<sim::World> world) {
   world_ = std::move(world);
   tip_offset_m_ = world_->flangeToToolTip().translation();
   wrench_ = readSensor();
+  filtered_.clear();
+  filtered_.push(wrench_);
 }
 
-void PegRingContext::beginTrial(TrialRecord* record) {
+void PegRingContext::beginTrial(TrialRecord* record, std::uint64_t robot_seed) {
   record_ = record;
+  robot_rng_ = common::Random(robot_seed);
+  flange_error_m_.setZero();
   observations_.clear();
   last_success_ = false;
   motion_.stop();
@@ -36,7 +45,38 @@ void PegRingContext::endTrial() {
   time_offset_s_ = -world_->time_s();  // the next trial's clock starts at 0 (a new world follows)
 }
 
-Eigen::Vector3d PegRingContext::flangeFromTip(const Eigen::Vector3d& tip) const { return tip - tip_offset_m_; }
+void PegRingContext::setGrasp(const Grasp& grasp) {
+  grasp_offset_m_ << grasp.offset_m, 0.0;
+  const Eigen::Vector3d tilt(grasp.tilt_rad.x(), grasp.tilt_rad.y(), 0.0);
+  grasp_rotation_ = tilt.norm() > 0 ? Eigen::AngleAxisd(tilt.norm(), tilt.normalized()).toRotationMatrix()
+                                    : Eigen::Matrix3d::Identity();
+}
+
+void PegRingContext::drawFlangeError() {
+  const double sigma = spec_.robot.repeatability_m / 3.0;  // the datasheet's ± figure is the 3σ radius
+  if (sigma <= 0) return;
+  for (int i = 0; i < 3; ++i) flange_error_m_[i] = robot_rng_.normal(0.0, sigma);
+}
+
+Eigen::Isometry3d PegRingContext::flangeCommand(const Eigen::Vector3d& tip) const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // tool pointing down, tilted by the grasp
+  pose.linear() = grasp_rotation_;
+  pose.translation() = tip - tip_offset_m_ + flange_error_m_ + grasp_offset_m_;
+  return pose;
+}
+
+Eigen::Vector3d PegRingContext::commandedTip() const {
+  return world_->commandedFlangePose().translation() - flange_error_m_ - grasp_offset_m_ + tip_offset_m_;
+}
+
+Eigen::Vector3d PegRingContext::measuredTip() const {
+  return world_->flangePose().translation() - flange_error_m_ - grasp_offset_m_ + tip_offset_m_;
+}
+
+void PegRingContext::resetAbove(const Eigen::Vector2d& xy) {
+  drawFlangeError();
+  world_->resetFlange(flangeCommand(approachPoint(xy)));
+}
 
 Wrench PegRingContext::readSensor() const {
   Wrench w = world_->sensorWrench();
@@ -47,14 +87,12 @@ Wrench PegRingContext::readSensor() const {
 void PegRingContext::physicsStep() {
   const double dt = world_spec_.dt_s;
   if (motion_.active()) {
-    const Eigen::Vector3d tip = motion_.step(dt, forceMagnitude(wrench_));
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // tool pointing down
-    pose.translation() = flangeFromTip(tip);
-    world_->commandFlangePose(pose);
+    world_->commandFlangePose(flangeCommand(motion_.step(dt, forceMagnitude(filtered_.mean()))));
   }
   world_->step();
   ++steps_;
   wrench_ = readSensor();
+  filtered_.push(wrench_);
   if (recorder_ && recorder_->due(now())) recordFrame();
   if (descent_ != DescentState::Running) return;
   const double t = now();
@@ -62,7 +100,7 @@ void PegRingContext::physicsStep() {
     contact_time_s_ = t;
     // Press with a defined force where the contact is, instead of the tracking lag of the motion.
     Eigen::Vector3d press = motion_.setPoint();
-    press.z() = tipPosition().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
+    press.z() = measuredTip().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
     motion_.holdAt(press);
   }
   if (motion_end_s_ < 0 && contact_time_s_ < 0 && motion_.finished()) motion_end_s_ = t;
@@ -77,28 +115,31 @@ Eigen::Vector3d PegRingContext::approachPoint(const Eigen::Vector2d& xy) const {
   return {xy.x(), xy.y(), ring_top_z_m_ + spec_.motion.approach_height_m};
 }
 
-Eigen::Vector3d PegRingContext::tipPosition() const { return world_->toolTipPose().translation(); }
 
 void PegRingContext::startTransfer() {
   active_skill_ = 1;
-  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  const Eigen::Vector3d from = commandedTip();
+  drawFlangeError();  // a new commanded point
   motion_.start(skills_.transfer, from, approachPoint(target_xy_m_), spec_.motion.transfer_duration_s,
                 world_spec_.dt_s, spec_.motion.transfer_shape_scale);
 }
 
 void PegRingContext::startRetract() {
   active_skill_ = 3;
-  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  const Eigen::Vector3d from = commandedTip();
   motion_.start(skills_.retract, from, approachPoint(from.head<2>()), spec_.motion.retract_duration_s,
                 world_spec_.dt_s, spec_.motion.retract_shape_scale);
 }
 
 void PegRingContext::startDescent() {
   active_skill_ = 2;
-  const Eigen::Vector3d from = world_->commandedFlangePose().translation() + tip_offset_m_;
+  beginDescent(commandedTip());
+}
+
+void PegRingContext::beginDescent(const Eigen::Vector3d& from) {
   const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
   motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,
-                spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n);
+                spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n, guard_debounce_steps_);
   descent_start_s_ = now();
   contact_time_s_ = motion_end_s_ = -1;
   average_sum_.setZero();
@@ -110,17 +151,11 @@ void PegRingContext::startDescent() {
 DescentState PegRingContext::updateDescent() {
   if (descent_ != DescentState::Running) return descent_;
   const double t = now(), settle = spec_.motion.settle_s;
-  const Wrench average = average_count_ > 0 ? Wrench(average_sum_ / average_count_) : wrench_;
+  const Wrench average = average_count_ > 0 ? Wrench(average_sum_ / average_count_) : filtered_.mean();
   if (contact_time_s_ >= 0 && t >= contact_time_s_ + settle) {
     if (!inContact(average, spec_.sensing)) {
-      // The peg slipped off what it touched (an edge of the hole): keep descending, guarded again.
-      const Eigen::Vector3d from = motion_.setPoint();
-      const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
-      motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,
-                    spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n);
-      contact_time_s_ = motion_end_s_ = -1;
-      average_sum_.setZero();
-      average_count_ = 0;
+      // The peg slipped off what it touched (an edge of the hole): descend again, guarded, on a new clock.
+      beginDescent(motion_.setPoint());
       return descent_;
     }
     decision_wrench_ = average;
@@ -131,15 +166,15 @@ DescentState PegRingContext::updateDescent() {
     decision_contact_ = inContact(average, spec_.sensing);
     descent_ = decision_contact_ ? DescentState::ConcludedContact : DescentState::ConcludedNoContact;
   } else if (t - descent_start_s_ > spec_.motion.attempt_timeout_s) {
-    decision_wrench_ = wrench_;
-    decision_contact_ = inContact(wrench_, spec_.sensing);
+    decision_wrench_ = filtered_.mean();
+    decision_contact_ = inContact(decision_wrench_, spec_.sensing);
     descent_ = decision_contact_ ? DescentState::ConcludedContact : DescentState::ConcludedNoContact;
   }
   return descent_;
 }
 
 bool PegRingContext::atApproachPoint() const {
-  const Eigen::Vector3d tip = tipPosition(), goal = approachPoint(target_xy_m_);
+  const Eigen::Vector3d tip = measuredTip(), goal = approachPoint(target_xy_m_);
   return (tip.head<2>() - goal.head<2>()).norm() < 3e-4 && std::abs(tip.z() - goal.z()) < 1e-3;
 }
 
@@ -155,6 +190,7 @@ bool PegRingContext::concludeAttempt() {
   a.insertion_depth_m = truth.peg_insertion_depth_m;
   a.ring_center_m = truth.ring_pose.translation().head<2>();
   a.end_time_s = now();
+  a.flange_error_m = flange_error_m_;
   if (const auto p = policy_.predictCorrection(decision_wrench_)) {
     a.has_prediction = true;
     a.prediction_m = *p;

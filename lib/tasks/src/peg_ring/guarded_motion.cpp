@@ -4,7 +4,7 @@ namespace tasks::peg_ring {
 
 void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& start_tip_m,
                           const Eigen::Vector3d& goal_tip_m, double duration_s, double dt_s, const Eigen::Vector2d& shape_scale,
-                          double guard_force_n) {
+                          double guard_force_n, int guard_debounce_steps) {
   dmp::RolloutOptions o;
   o.start = Eigen::VectorXd(start_tip_m);
   o.goal = Eigen::VectorXd(goal_tip_m);
@@ -15,6 +15,8 @@ void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& st
   rollout_.emplace(skill, o);
   set_point_m_ = start_tip_m;
   guard_force_n_ = guard_force_n;
+  guard_debounce_steps_ = guard_debounce_steps < 1 ? 1 : guard_debounce_steps;
+  guard_run_ = 0;
   guard_tripped_ = false;
   held_ = false;
   active_ = true;
@@ -22,7 +24,10 @@ void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& st
 
 Eigen::Vector3d GuardedMotion::step(double dt_s, double force_n) {
   if (!active_) return set_point_m_;
-  if (guard_force_n_ > 0 && force_n > guard_force_n_) guard_tripped_ = true;
+  if (guard_force_n_ > 0) {
+    guard_run_ = force_n > guard_force_n_ ? guard_run_ + 1 : 0;
+    if (guard_run_ >= guard_debounce_steps_) guard_tripped_ = true;
+  }
   if (!guard_tripped_ && !held_ && !rollout_->done()) {
     rollout_->step(dt_s);
     set_point_m_ = rollout_->position().head<3>();

@@ -35,6 +35,7 @@ Json toJson(const AttemptRecord& a) {
             {"end_time_s", a.end_time_s}};
   if (a.has_next) j["next_point_m"] = vec(a.next_point_m);
   if (a.has_prediction) j["prediction_m"] = vec(a.prediction_m);
+  if (!a.flange_error_m.isZero()) j["flange_error_m"] = vec(a.flange_error_m);
   return j;
 }
 
@@ -57,8 +58,13 @@ AttemptRecord attemptFromJson(const Json& j) {
     a.has_prediction = true;
     a.prediction_m = vecFrom<2>(j.at("prediction_m"));
   }
+  if (j.contains("flange_error_m")) a.flange_error_m = vecFrom<3>(j.at("flange_error_m"));
   return a;
 }
+
+Json toJson(const Grasp& g) { return {{"offset_m", vec(g.offset_m)}, {"tilt_rad", vec(g.tilt_rad)}}; }
+
+Grasp graspFromJson(const Json& j) { return {vecFrom<2>(j.at("offset_m")), vecFrom<2>(j.at("tilt_rad"))}; }
 
 }  // namespace
 
@@ -67,16 +73,18 @@ std::string runId(const std::string& group, std::uint64_t seed) { return tasks::
 Json toJson(const RunHeader& h) {
   Json cal = Json::array();
   for (const auto& c : h.calibration) cal.push_back({{"point_m", vec(c.point_m)}, {"wrench", vec(c.wrench)}});
-  return {{"record", "header"},
-          {"experiment", h.experiment},
-          {"group", h.group},
-          {"run_id", h.run_id},
-          {"seed", h.seed},
-          {"policy", h.policy},
-          {"calibration", cal},
-          {"success_wrench", vec(h.success_wrench)},
-          {"calibration_steps", h.calibration_steps},
-          {"calibration_sim_time_s", h.calibration_sim_time_s}};
+  Json j = {{"record", "header"},
+            {"experiment", h.experiment},
+            {"group", h.group},
+            {"run_id", h.run_id},
+            {"seed", h.seed},
+            {"policy", h.policy},
+            {"calibration", cal},
+            {"success_wrench", vec(h.success_wrench)},
+            {"calibration_steps", h.calibration_steps},
+            {"calibration_sim_time_s", h.calibration_sim_time_s}};
+  if (!h.calibration_grasp.isZero()) j["calibration_grasp"] = toJson(h.calibration_grasp);
+  return j;
 }
 
 Json toJson(const TrialRecord& t) {
@@ -97,6 +105,7 @@ Json toJson(const TrialRecord& t) {
             {"model_samples", t.model_samples},
             {"steps", t.steps},
             {"sim_time_s", t.sim_time_s}};
+  if (!t.grasp.isZero()) j["grasp"] = toJson(t.grasp);
   if (!t.error.empty()) j["error"] = t.error;
   return j;
 }
@@ -113,6 +122,7 @@ RunHeader headerFromJson(const Json& j) {
   h.success_wrench = vecFrom<6>(j.at("success_wrench"));
   h.calibration_steps = j.at("calibration_steps").get<long long>();
   h.calibration_sim_time_s = j.at("calibration_sim_time_s").get<double>();
+  if (j.contains("calibration_grasp")) h.calibration_grasp = graspFromJson(j.at("calibration_grasp"));
   return h;
 }
 
@@ -131,6 +141,7 @@ TrialRecord trialFromJson(const Json& j) {
   t.model_samples = j.at("model_samples").get<int>();
   t.steps = j.at("steps").get<long long>();
   t.sim_time_s = j.at("sim_time_s").get<double>();
+  if (j.contains("grasp")) t.grasp = graspFromJson(j.at("grasp"));
   if (j.contains("error")) t.error = j.at("error").get<std::string>();
   return t;
 }

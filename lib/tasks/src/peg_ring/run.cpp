@@ -17,8 +17,9 @@
 namespace tasks::peg_ring {
 namespace {
 
-constexpr std::uint64_t kPolicyStream = 1, kCalibrationStream = 2, kTrialWorldStream = 1000000,
-                        kTrialOffsetStream = 2000000;
+constexpr std::uint64_t kPolicyStream = 1, kCalibrationStream = 2, kCalibrationGraspStream = 3,
+                        kCalibrationRobotStream = 4, kTrialWorldStream = 1000000, kTrialOffsetStream = 2000000,
+                        kTrialGraspStream = 3000000, kTrialRobotStream = 4000000;
 
 int stepsPerTick(const ExperimentSpec& spec, const sim::WorldSpec& world) {
   const double ratio = 1.0 / (spec.bt_rate_hz * world.dt_s);
@@ -30,18 +31,12 @@ int stepsPerTick(const ExperimentSpec& spec, const sim::WorldSpec& world) {
   return static_cast<int>(r);
 }
 
-Eigen::Isometry3d flangeAbove(PegRingContext& ctx, const Eigen::Vector2d& xy) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = ctx.approachPoint(xy) - ctx.world().flangeToToolTip().translation();
-  return pose;
-}
-
 // One guarded descent at `xy` in a fresh world, outside the tree: the calibration's measurement.
 Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec, std::uint64_t world_seed,
-                          const Eigen::Vector2d& xy, int steps_per_tick, RunHeader& header) {
+                          std::uint64_t robot_seed, const Eigen::Vector2d& xy, int steps_per_tick, RunHeader& header) {
   ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
-  ctx.beginTrial(nullptr);
-  ctx.world().resetFlange(flangeAbove(ctx, xy));
+  ctx.beginTrial(nullptr, robot_seed);
+  ctx.resetAbove(xy);
   ctx.setTarget(xy);
   ctx.startDescent();
   const long long steps0 = ctx.steps();
@@ -103,6 +98,13 @@ void applyDisturbances(PegRingContext& ctx, const ExperimentSpec& spec, const si
 
 }  // namespace
 
+Grasp sampleGrasp(const RobotSpec& spec, std::uint64_t seed) {
+  common::Random rng(seed);
+  const Eigen::Vector2d offset = rng.inDisk(spec.grasp_offset_m);
+  const double tilt = spec.grasp_tilt_rad * rng.uniform();
+  return {offset, tilt * rng.unitCircle()};
+}
+
 Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed) {
   common::Random rng(seed);
   const double a = spec.min_radius_m, b = spec.max_radius_m;
@@ -117,8 +119,11 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   const int steps_per_tick = stepsPerTick(spec, world_spec);
   Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")), dmp::readSkillFile(spec.skill_paths.at("descend")),
                 dmp::readSkillFile(spec.skill_paths.at("retract"))};
-  auto policy = makePolicy(spec.policy, common::mixSeed(seed, kPolicyStream));
+  // Only `oracle` is handed the ground truth (the ring's true centre in the trial's current world).
+  PegRingContext* live = nullptr;
+  auto policy = makePolicy(spec.policy, common::mixSeed(seed, kPolicyStream), [&live] { return trueCentre(live->world()); });
   PegRingContext ctx(spec, world_spec, skills, *policy);
+  live = &ctx;
   bt::Factory factory;
   registerPegRingNodes(factory, &ctx);
   bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
@@ -134,14 +139,20 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   // Setup: f_d at the true centre, then the K probes (the paper's Fig. 12 blue points).
   const std::uint64_t cal_seed = common::mixSeed(seed, kCalibrationStream);
   const Eigen::Vector2d centre = trueCentre(*std::make_unique<sim::World>(world_spec, cal_seed));
-  header.success_wrench = calibrationDescent(ctx, world_spec, cal_seed, centre, steps_per_tick, header);
+  header.calibration_grasp = sampleGrasp(spec.robot, common::mixSeed(seed, kCalibrationGraspStream));
+  ctx.setGrasp(header.calibration_grasp);
+  const std::uint64_t cal_robot_seed = common::mixSeed(seed, kCalibrationRobotStream);
+  std::uint64_t probe = 0;
+  header.success_wrench =
+      calibrationDescent(ctx, world_spec, cal_seed, common::mixSeed(cal_robot_seed, probe++), centre, steps_per_tick, header);
   ctx.setSuccessWrench(header.success_wrench);
   std::vector<LabelledSample> samples;
   const int K = spec.policy.calibration_directions;
   for (int k = 0; k < K; ++k) {
     const double a = 2 * M_PI * k / K;
     const Eigen::Vector2d offset = spec.policy.calibration_radius_m * Eigen::Vector2d(std::cos(a), std::sin(a));
-    const Wrench w = calibrationDescent(ctx, world_spec, cal_seed, centre + offset, steps_per_tick, header);
+    const Wrench w = calibrationDescent(ctx, world_spec, cal_seed, common::mixSeed(cal_robot_seed, probe++), centre + offset,
+                                        steps_per_tick, header);
     header.calibration.push_back({offset, w});
     samples.push_back({w, -offset});
   }
@@ -163,7 +174,9 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
     const std::uint64_t world_seed = common::mixSeed(seed, kTrialWorldStream + static_cast<std::uint64_t>(i));
     const long long steps0 = ctx.steps();
     ctx.setWorld(std::make_unique<sim::World>(world_spec, world_seed));
-    ctx.beginTrial(&rec);
+    ctx.beginTrial(&rec, common::mixSeed(seed, kTrialRobotStream + static_cast<std::uint64_t>(i)));
+    rec.grasp = sampleGrasp(spec.robot, common::mixSeed(seed, kTrialGraspStream + static_cast<std::uint64_t>(i)));
+    ctx.setGrasp(rec.grasp);
     tree.haltTree();
     std::unique_ptr<bt::TickTrace> trace;  // attached only while a recorded trial runs
     if (recorder && recording->selection.captures(seed, i)) {
@@ -177,7 +190,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
           rec.ring_center_m +
           sampleInitialOffset(spec.trials.initial_offset,
                               common::mixSeed(seed, kTrialOffsetStream + static_cast<std::uint64_t>(i)));
-      ctx.world().resetFlange(flangeAbove(ctx, rec.start_point_m));
+      ctx.resetAbove(rec.start_point_m);
       ctx.setTarget(rec.start_point_m);
       policy->beginInsertion(rec.start_point_m);
       bool attempt_starting = true;

@@ -5,12 +5,14 @@
 #include <memory>
 #include <vector>
 
+#include "common/random.hpp"
 #include "dmp/skill_spec.hpp"
 #include "sim/world.hpp"
 #include "tasks/experiment_spec.hpp"
 #include "tasks/peg_ring/guarded_motion.hpp"
 #include "tasks/peg_ring/policy.hpp"
 #include "tasks/peg_ring/records.hpp"
+#include "tasks/peg_ring/wrench_window.hpp"
 #include "tasks/recording/trial_recording.hpp"
 
 namespace tasks::peg_ring {
@@ -35,12 +37,17 @@ class PegRingContext {
   double now() const { return time_offset_s_ + world_->time_s(); }
   /// Run time (s) for the sensor-drift profile: all simulated time of the run so far.
   double runTime() const { return run_time_offset_s_ + now(); }
-  void beginTrial(TrialRecord* record);
+  /// Starts a trial (or a calibration probe: record null). `robot_seed` feeds the arm's repeatability draws.
+  void beginTrial(TrialRecord* record, std::uint64_t robot_seed);
+  /// How the peg sits in the gripper until the next call (robot model; see RobotSpec).
+  void setGrasp(const Grasp& grasp);
+  /// Puts the flange at rest where the robot believes the tip is above `xy` at approach height.
+  void resetAbove(const Eigen::Vector2d& xy);
   /// Adds the trial's simulated time to the run clock (call once per finished trial or calibration).
   void endTrial();
 
-  /// One physics step: the motion's set point to the flange, Bullet step, sensor sample (+ drift),
-  /// settle-window averaging. Allocation-free.
+  /// One physics step: the motion's set point to the flange, Bullet step, sensor sample (+ drift), the
+  /// filter window, settle-window averaging. Allocation-free.
   void physicsStep();
   long long steps() const { return steps_; }
 
@@ -52,7 +59,9 @@ class PegRingContext {
   // --- motions (all of the peg tip, world frame) ---
   double ringTopZ() const { return ring_top_z_m_; }
   Eigen::Vector3d approachPoint(const Eigen::Vector2d& xy) const;
-  Eigen::Vector3d tipPosition() const;
+  /// Where the robot believes its tip is: the measured flange plus the nominal tool, without the errors it
+  /// cannot know (repeatability, grasp). The true tip is the world's (ground truth).
+  Eigen::Vector3d measuredTip() const;
   void startTransfer();  ///< to the approach point above target()
   void startRetract();   ///< straight up to approach height at the current point
   void startDescent();   ///< guarded descent at target(); resets the sensing of the attempt
@@ -83,9 +92,17 @@ class PegRingContext {
   TrialRecord* record() { return record_; }
 
  private:
-  Eigen::Vector3d flangeFromTip(const Eigen::Vector3d& tip) const;
+  /// The flange pose the arm reaches when commanded to put the (believed) tip at `tip`: nominal pose plus
+  /// the current repeatability error and the grasp's offset and tilt.
+  Eigen::Isometry3d flangeCommand(const Eigen::Vector3d& tip) const;
+  /// The believed tip of the current set point.
+  Eigen::Vector3d commandedTip() const;
+  /// A new repeatability error for a new commanded point.
+  void drawFlangeError();
   Wrench readSensor() const;
   void recordFrame();
+  /// (Re)starts the guarded descent from `from` and the sensing of the attempt, its clock included.
+  void beginDescent(const Eigen::Vector3d& from);
 
   const ExperimentSpec& spec_;
   const sim::WorldSpec& world_spec_;
@@ -98,10 +115,17 @@ class PegRingContext {
   double ring_top_z_m_ = 0;
   Eigen::Vector3d tip_offset_m_ = Eigen::Vector3d::Zero();  ///< flange origin to tip, flange frame
   Eigen::Matrix<double, 6, 1> drift_per_s_ = Eigen::Matrix<double, 6, 1>::Zero();
+  // robot model (errors the robot does not know)
+  common::Random robot_rng_{0};
+  Eigen::Vector3d flange_error_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grasp_offset_m_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d grasp_rotation_ = Eigen::Matrix3d::Identity();
 
   GuardedMotion motion_;
   Eigen::Vector2d target_xy_m_ = Eigen::Vector2d::Zero();
   Wrench wrench_ = Wrench::Zero();  ///< latest sensor sample as the robot reads it
+  WrenchWindow filtered_;           ///< the last sensing.filter_window_s of samples
+  int guard_debounce_steps_ = 1;
   // sensing of the current descent
   double descent_start_s_ = 0;
   double contact_time_s_ = -1;

@@ -1,6 +1,7 @@
 #pragma once
 // A search policy of the peg-ring task: where to insert next after a failed attempt. The policy sees only
 // what the robot sees (its own insertion points and the contact wrench), never the ring's true position.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,7 +30,9 @@ class Policy {
 };
 
 /// The policy an experiment names. `seed` feeds the policy's own RNG (random probing, BLS weights).
-std::unique_ptr<Policy> makePolicy(const PolicySpec& spec, std::uint64_t seed);
+/// `true_centre` (the ring's true centre, world xy) is handed to `oracle` only, which must have it.
+std::unique_ptr<Policy> makePolicy(const PolicySpec& spec, std::uint64_t seed,
+                                   std::function<Eigen::Vector2d()> true_centre = {});
 
 /// Clips a correction to `max_length_m` keeping its direction (a wrong model must not fling the arm).
 Eigen::Vector2d clipCorrection(const Eigen::Vector2d& correction_m, double max_length_m);

@@ -23,6 +23,16 @@ struct AttemptRecord {
   bool has_prediction = false;    ///< a model-based policy's correction of this wrench
   Eigen::Vector2d prediction_m = Eigen::Vector2d::Zero();
   double end_time_s = 0;          ///< trial time when the attempt ended
+  /// The arm's repeatability error of this attempt's commanded point (robot model; logged when on).
+  Eigen::Vector3d flange_error_m = Eigen::Vector3d::Zero();
+};
+
+/// How the peg sat in the gripper (robot model): offset off the flange axis, tilt as a rotation vector
+/// (its xy components; horizontal axis times angle).
+struct Grasp {
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d tilt_rad = Eigen::Vector2d::Zero();
+  bool isZero() const { return offset_m.isZero() && tilt_rad.isZero(); }
 };
 
 struct DisturbanceEvent {
@@ -36,6 +46,7 @@ struct TrialRecord {
   int insertion = 0;
   Eigen::Vector2d ring_center_m = Eigen::Vector2d::Zero();  ///< ground truth at the start
   Eigen::Vector2d start_point_m = Eigen::Vector2d::Zero();
+  Grasp grasp;            ///< the insertion's grasp error (robot model)
   bool success = false;   ///< force-based success within the budget
   bool inserted = false;  ///< ground truth at the end
   int attempts = 0;       ///< attempts used; max_attempts when the budget ran out
@@ -54,6 +65,7 @@ struct RunHeader {
   std::uint64_t seed = 0;
   std::string policy;
   std::vector<AttemptObservation> calibration;  ///< the K probes (point relative to the true centre, wrench)
+  Grasp calibration_grasp;                      ///< the grasp error during calibration (robot model)
   Wrench success_wrench = Wrench::Zero();       ///< f_d
   long long calibration_steps = 0;
   double calibration_sim_time_s = 0;

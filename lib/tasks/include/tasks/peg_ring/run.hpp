@@ -44,6 +44,10 @@ struct RunTotals {
 RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
                      const RunCallbacks& callbacks);
 
+/// A grasp error (robot model): offset uniform in the disk of spec.grasp_offset_m, tilt uniform in
+/// [0, spec.grasp_tilt_rad] about a uniformly random horizontal axis.
+Grasp sampleGrasp(const RobotSpec& spec, std::uint64_t seed);
+
 /// A point uniform in the annulus [r_min, r_max] ("area" density) or with uniform radius ("radius").
 Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed);
 
