@@ -11,7 +11,7 @@ TEST_CASE("harness plot writes the learning curve the offsets scatter and the at
   const auto dir = harness_test::writeResultDir(tmp, "a", 0, 3, 12);
   const auto r = runHarness("plot '" + dir + "'");
   REQUIRE(r.exit_code == 0);
-  for (const char* name : {"learning_curve.png", "initial_offsets.png", "attempt_paths.png"}) {
+  for (const char* name : {"learning_curve.png", "per_seed.png", "initial_offsets.png", "attempt_paths.png"}) {
     INFO(name);
     const std::string png = test_support::readAll(dir + "/plots/" + name);
     REQUIRE(png.size() > 1000);

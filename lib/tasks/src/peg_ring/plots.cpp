@@ -76,6 +76,41 @@ std::string learningCurve(const fs::path& plots, const Json& summary) {
   return plot.str();
 }
 
+// Every seed's own curve (attempts averaged over a sliding window of the table's width), one colour per group:
+// a mean across seeds can hide seeds that diverge while the others converge.
+std::string perSeedCurves(const fs::path& plots, const Json& summary,
+                          const std::vector<std::vector<tasks::peg_ring::RunLog>>& groups) {
+  std::ostringstream plot;
+  plot << kTerminal << " size 900,560 font ',10'\nset output " << quoted(plots / "per_seed.png") << "\n"
+       << "set title 'Attempts per seed (sliding mean over the table window)'\n"
+       << "set xlabel 'insertions so far'\nset ylabel 'attempts'\nset key top right\nset grid\nset yrange [0:*]\nplot ";
+  bool any = false;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const int window = summary.at("groups")[g].at("table").value("window", 5);
+    std::ostringstream data;
+    for (const auto& run : groups[g]) {
+      for (std::size_t i = 0; i + static_cast<std::size_t>(window) <= run.trials.size(); ++i) {
+        double sum = 0;
+        for (int k = 0; k < window; ++k) sum += run.trials[i + static_cast<std::size_t>(k)].attempts;
+        data << run.trials[i].insertion << ' ' << sum / window << '\n';
+      }
+      data << "\n\n";
+    }
+    if (groups[g].empty()) continue;
+    const fs::path file = plots / ("per_seed_" + std::to_string(g) + ".dat");
+    writeText(file, data.str());
+    const std::string name = summary.at("groups")[g].at("name").get<std::string>();
+    for (std::size_t r = 0; r < groups[g].size(); ++r) {
+      plot << (any ? ", " : "") << quoted(file) << " index " << r << " using 1:2 with lines lw 1 lc " << g + 1
+           << (r == 0 ? " title " + gnuplotString(name) : std::string(" notitle"));
+      any = true;
+    }
+  }
+  if (!any) plot << "0 notitle lc rgb 'white'";
+  plot << "\n";
+  return plot.str();
+}
+
 std::string circle(double r_m) {
   std::ostringstream s;
   s << "set object 1 circle at 0,0 size " << r_m * 1e3 << " fc rgb '#2ca02c' fs transparent solid 0.25 noborder\n";
@@ -140,7 +175,8 @@ std::vector<std::string> plotResult(const std::string& dir, const Json& summary)
   fs::create_directories(plots);
   try {
     const auto groups = readGroups(dir, summary);
-    const std::string script = learningCurve(plots, summary) + initialOffsets(plots, groups) + attemptPaths(plots, groups);
+    const std::string script = learningCurve(plots, summary) + perSeedCurves(plots, summary, groups) +
+                               initialOffsets(plots, groups) + attemptPaths(plots, groups);
     writeText(plots / "plots.gp", script);
     runGnuplot((plots / "plots.gp").string());
   } catch (...) {
@@ -148,7 +184,8 @@ std::vector<std::string> plotResult(const std::string& dir, const Json& summary)
     if (!existed) fs::remove_all(plots, ignored);
     throw;
   }
-  return {(plots / "learning_curve.png").string(), (plots / "initial_offsets.png").string(),
+  return {(plots / "learning_curve.png").string(), (plots / "per_seed.png").string(),
+          (plots / "initial_offsets.png").string(),
           (plots / "attempt_paths.png").string()};
 }
 

@@ -3,6 +3,7 @@
 //
 // plotResult writes gnuplot PNGs under DIR/plots/:
 //   learning_curve.png   mean attempts per insertion, 95 % band across seeds, per group, with Table II
+//   per_seed.png         every seed's own curve (sliding mean over the table window), a colour per group
 //   initial_offsets.png  start points and calibration probes relative to the true centre (paper Fig. 12)
 //   attempt_paths.png    the attempts of a few trials, relative to the true centre (paper Fig. 11)
 // The data (.dat) and the gnuplot script stay beside the PNGs, so a figure can be restyled by hand.

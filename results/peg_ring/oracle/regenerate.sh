@@ -1,4 +1,4 @@
 # The commands that made this folder; scripts/regenerate-results runs them from the repository root with
 # $HARNESS (the binary) and $OUT (a scratch folder that then replaces this one).
-"$HARNESS" run experiments/peg_ring_policies.json --out "$OUT" --jobs 2 --quiet --set 'sweep={"policy.type":["bls_rr","bls_frozen"]}'
+"$HARNESS" run experiments/peg_ring.json --out "$OUT" --jobs 2 --quiet --set policy.type=oracle
 "$HARNESS" plot "$OUT" >/dev/null
