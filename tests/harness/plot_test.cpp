@@ -40,6 +40,6 @@ TEST_CASE("harness plot works in a directory whose name has a quote and a space,
     const std::string line = script.substr(at, script.find('\n', at) - at);
     if (line.find("noenhanced") != std::string::npos) ++plain;
   }
-  CHECK(terminals == 3);
+  CHECK(terminals == 4);  // learning curve, per seed, initial offsets, attempt paths
   CHECK(plain == terminals);
 }
