@@ -37,7 +37,7 @@ TrialRecord randomTrial(common::Random& rng, int insertion) {
     t.attempt_log.push_back(a);
   }
   t.disturbances.push_back({"flange_push", 2, 0.25, Eigen::Vector3d(1.0 / 3, 0, -2)});
-  if (insertion % 2 == 1) t.grasp = {{g(rng) * 1e-4, g(rng) * 1e-4}, {g(rng) * 1e-3, g(rng) * 1e-3}};
+  if (insertion % 2 == 1) t.grasp = {{rng.normal() * 1e-4, rng.normal() * 1e-4}, {rng.normal() * 1e-3, rng.normal() * 1e-3}};
   t.model_samples = 17;
   t.steps = 12345;
   t.sim_time_s = 12.345000000000001;
