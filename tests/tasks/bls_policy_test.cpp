@@ -3,6 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+
 #include "bls/broad_learning_system.hpp"
 #include "bls/greville.hpp"
 #include "bls/penrose.hpp"
@@ -109,25 +113,28 @@ TEST_CASE("the bls policy's step follows its prediction and is clipped") {
   CHECK((next - at).normalized().dot(p.predictCorrection(w)->normalized()) > 1 - 1e-12);
 }
 
-TEST_CASE("greville row updates on peg-ring shaped data keep the exact pseudo-inverse and its weights") {
-  // A BLS with the experiment's node functions on what the policy feeds it: per-newton contact wrenches,
-  // 8 calibration probes at 2 mm, then attempts at 1-5 mm labelled with the vector to the hole off by up to
-  // the 1 mm clearance (as relabelled p* - p_i are), folded in row by row by eq. 17-20. With ridge 0 and a
-  // numerical branch tolerance the maintained A+ must be the Moore-Penrose inverse of the stored A and its
-  // predictions those of the batch minimum-norm solution A+ Y: first while N < k (wide), then past k (tall).
-  // 19 nodes, not the experiment's 108: on these 6-D inputs the 108 nodes span only ~19 directions above
-  // 1e-6 sigma_max (~35 above 1e-9), and with a numerical branch tolerance eq. 19's c+ = c / |c|^2 then
-  // amplifies rounding by up to 1e9 (measured: prediction gap to the batch solve 1e15). That is why the
-  // experiment runs Greville with rank_tolerance = 0.02; 19 nodes keep the algebra itself checkable.
+static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directions) {
+  // A BLS with the experiment's configuration (its 108 nodes) on what the policy feeds
+  // it: per-newton contact wrenches, 8 calibration probes at 2 mm, then attempts at 1-5 mm labelled with the
+  // vector to the hole off by up to the 1 mm clearance (as relabelled p* - p_i are), folded in row by row by
+  // eq. 17-20. In exact arithmetic the first branch appends a and the second appends its projection a P onto
+  // the row space of the rows before it (d^T = a A+ is the same for both), so the maintained A+ must be the
+  // Moore-Penrose inverse of that projected matrix A~ and W = A~+ Y, first while N < k (wide), then past k.
+  // The tolerance matters: these 6-D inputs lie on a 2-D family of offsets, so the features' singular values
+  // decay without a gap. With a numerical tolerance (1e-10) rows down to |c| = 3e-9 |a| count as new
+  // directions, A reaches kappa = 3.9e7 and the recursion, whose rounding grows like eps kappa^2 (0.34
+  // here), is off the batch solve by 6e-4 (Penrose residual; measured). With coarser tolerances the admitted
+  // directions keep kappa(A~) moderate and the recursion must agree with the batch solve to within
+  // 100 eps kappa(A~)^2. (Between them, at 3e-3 or 1e-4, it is off by ~0.1: the recursion stores a, not
+  // a P, for second-branch rows, so its later c = a - d^T A is taken against a matrix that differs from A~
+  // by those rows' c; exact only while such c are 0 or no later row adds a direction.)
   const auto experiment = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json");
   bls::Config config = experiment.policy.bls;
-  config.feature_windows = 1;
-  config.nodes_per_window = 7;
-  config.enhancement_nodes = 12;
   config.update = bls::UpdateMethod::greville;
-  config.ridge = 0.0;
-  config.rank_tolerance = 1e-10;
+  config.ridge = 0.0;  // Greville keeps A+ (no ridge): the initial weights must be A+ Y as well
   config.seed = 3;
+  config.rank_tolerance = tolerance;
+  const double tol = config.rank_tolerance;
   common::Random rng(21);
   const auto row = [](const Eigen::Vector2d& e) {
     const Wrench w = syntheticWrench(e);
@@ -148,18 +155,50 @@ TEST_CASE("greville row updates on peg-ring shaped data keep the exact pseudo-in
   bls::BroadLearningSystem model(config);
   model.fit(X.topRows(n_cal), Y.topRows(n_cal));
   const Eigen::Index k = model.nodes();
-  int done = n_cal;
-  for (const int upto : {14, n_total}) {
-    for (; done < upto; ++done) model.addSamples(X.row(done), Y.row(done));
-    const Eigen::MatrixXd A = model.trainingMatrix();
-    INFO(A.rows() << " rows, " << k << " nodes");
-    CHECK((upto == 14 ? A.rows() < k : A.rows() > k));
-    CHECK((A - model.features(X.topRows(upto))).cwiseAbs().maxCoeff() <= 1e-12);
-    const double penrose = bls_test::penroseResidual(A, model.pseudoInverse());
-    const Eigen::MatrixXd batch = A * (bls::pseudoInverse(A, 1e-12) * Y.topRows(upto));
-    const double gap = (A * model.weights() - batch).norm() / batch.norm();
-    INFO("Penrose residual " << penrose << ", prediction gap to the batch solve " << gap);
-    CHECK(penrose <= 1e-5);  // measured 1.3e-6 (wide) and 2.4e-6 (tall)
-    CHECK(gap <= 1e-6);      // measured 2.2e-7 and 8.6e-8
+  const Eigen::MatrixXd A = model.features(X);
+  // The fit's pseudo-inverse is truncated at the same tolerance (complete orthogonal decomposition): A~ starts
+  // as the matrix whose exact pseudo-inverse it is, and grows with the batch solve's branch decisions.
+  Eigen::MatrixXd projected = bls::pseudoInverse(model.pseudoInverse(), 1e-12);
+  const Eigen::Index initial_rank = Eigen::JacobiSVD<Eigen::MatrixXd>(projected).setThreshold(1e-12).rank();
+  CHECK((model.weights() - model.pseudoInverse() * Y.topRows(n_cal)).norm() <= 1e-12 * model.weights().norm());
+  int done = n_cal, new_directions = 0;
+  for (const int upto : {n_cal + 20, n_total}) {
+    for (; done < upto; ++done) {
+      const Eigen::RowVectorXd a = A.row(done);
+      const Eigen::RowVectorXd in_span = a * bls::pseudoInverse(projected, 1e-12) * projected;
+      const double outside = (a - in_span).norm() / a.norm();
+      // The recursion's own |c| differs from this one by rounding: a row this close to the threshold could
+      // take the other branch there. None does on this data.
+      REQUIRE(std::abs(std::log(outside / tol)) > 1e-6);
+      projected.conservativeResize(done + 1, Eigen::NoChange);
+      projected.row(done) = outside > tol ? a : in_span;
+      new_directions += outside > tol ? 1 : 0;
+      model.addSamples(X.row(done), Y.row(done));
+    }
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(projected);
+    const auto& sv = svd.singularValues();
+    Eigen::Index rank = 0;
+    while (rank < sv.size() && sv(rank) > 1e-12 * sv(0)) ++rank;
+    const double kappa = sv(0) / sv(rank - 1), bound = 100 * std::numeric_limits<double>::epsilon() * kappa * kappa;
+    const Eigen::MatrixXd batch = projected * (bls::pseudoInverse(projected, 1e-12) * Y.topRows(upto));
+    const double penrose = bls_test::penroseResidual(projected, model.pseudoInverse());
+    const double gap = (projected * model.weights() - batch).norm() / batch.norm();
+    INFO(upto << " rows, " << k << " nodes, rank " << rank << " (initial " << initial_rank << ", " << new_directions << " new directions), kappa "
+              << kappa << "; Penrose residual " << penrose << ", prediction gap to the batch solve " << gap
+              << ", bound " << bound);
+    CHECK(model.trainingMatrix() == A.topRows(upto));  // A itself is stored unprojected
+    CHECK((upto < k ? upto < k : upto > k));
+    CHECK(penrose <= bound);
+    CHECK(gap <= bound);
+    CHECK(bound < 1e-6);  // the check means something only while the data keep kappa moderate
   }
+  CHECK((new_directions > 0) == expect_new_directions);
+}
+
+TEST_CASE("greville row updates on peg-ring shaped data keep the exact pseudo-inverse and its weights") {
+  // The experiment's tolerance: measured rank 3 of the 8 probes, no row ever takes the first branch (the
+  // model re-weights inside the calibration's row space), Penrose residual 1.5e-15.
+  SECTION("the experiment's tolerance 0.02") { checkGrevilleAgainstBatch(0.02, false); }
+  // Both branches: rank 7 -> 10 (3 new directions), kappa 2.0e3, Penrose residual 4.8e-11 (bound 9e-8).
+  SECTION("tolerance 1e-3") { checkGrevilleAgainstBatch(1e-3, true); }
 }
