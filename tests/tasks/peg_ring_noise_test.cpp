@@ -5,7 +5,10 @@
 // insertion, succeeded in 25 % of them and missed 113 insertions. The policy is the calibrated BLS without
 // learning (`bls_frozen`), so that the test is about the sensing: with learning on at this noise, `bls` lost
 // 1 of the 60 insertions (measured: a 6 mm predicted jump from a noisy wrench, then 20 attempts at 1.0-1.3 mm
-// from the centre), a property of learning from noisy wrenches, not of the decisions.
+// from the centre), a property of learning from noisy wrenches, not of the decisions. The one false success
+// this run had (seed 3, insertion 6: the peg resting flat on the ring's top 5 mm off centre, |f - f_d| =
+// 1.97 N < h2 = 2 N; 1.77 N even at the realistic sensor) is what the success test's depth check
+// (sensing.success_depth_m) removes: with it set to 0 the last check fails.
 #include <catch2/catch.hpp>
 
 #include "tasks/experiment_spec.hpp"

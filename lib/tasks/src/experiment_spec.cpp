@@ -84,6 +84,7 @@ SensingSpec parseSensing(const common::JsonReader& r) {
   s.torque_length_m = r.positive("torque_length_m", s.torque_length_m);
   s.filter_window_s = r.inRange("filter_window_s", 0.0, 1.0, s.filter_window_s);
   s.debounce_s = r.inRange("debounce_s", 0.0, 1.0, s.debounce_s);
+  s.success_depth_m = r.inRange("success_depth_m", 0.0, 0.02, s.success_depth_m);
   r.finish();
   return s;
 }

@@ -77,12 +77,17 @@ struct MotionSpec {
 /// torques divided by `torque_length_m`, so both halves are in newtons. The guard and the timeout read the
 /// mean of the last `filter_window_s` of samples, and the guard trips only after that mean has stayed above
 /// h1 for `debounce_s`; the success test reads the mean over the settle window (motion.settle_s / 2).
+/// The force rule alone cannot tell a peg resting flat on the ring's top near the annulus' outer edge from
+/// an inserted one (measured at the realistic sensor: |f - f_d| = 1.77 N for a peg on the rim 5 mm off,
+/// up to 1.84 N for inserted pegs pressed against the wall): the success test also asks that the tip, by the
+/// robot's own kinematics, is `success_depth_m` below the ring's nominal top face (0 = the force rule only).
 struct SensingSpec {
   double contact_threshold_n = 2.0;   ///< h1
   double success_threshold_n = 3.0;   ///< h2
   double torque_length_m = 0.019;
   double filter_window_s = 0.005;     ///< moving average of the guard and the timeout decision
   double debounce_s = 0.003;          ///< the guard's crossing must hold this long
+  double success_depth_m = 0.0015;    ///< the tip must be this far below the ring's nominal top to succeed
 };
 
 /// The robot's own errors, each drawn from the run's seed and logged (0 = off). Commanded flange positions
