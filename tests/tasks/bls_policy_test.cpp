@@ -113,6 +113,30 @@ TEST_CASE("the bls policy's step follows its prediction and is clipped") {
   CHECK((next - at).normalized().dot(p.predictCorrection(w)->normalized()) > 1 - 1e-12);
 }
 
+TEST_CASE("a bls correction that turns back is shortened: a bisection, not an oscillation across the hole") {
+  // A frozen model calibrated to twice the true distance (the overshoot measured near the hole) jumps from
+  // +1.5 mm to -1.5 mm and back for ever; clipping each reversal to half the previous step lands inside the
+  // 1 mm capture radius.
+  tasks::PolicySpec spec;
+  spec.type = tasks::PolicyType::BlsFrozen;
+  const auto attemptsToHole = [&](double ratio) {
+    spec.reversal_step_ratio = ratio;
+    BlsPolicy p(spec, 1);
+    auto samples = calibration(8, 0.002);
+    for (auto& s : samples) s.correction_m *= 2.0;
+    p.calibrate(samples);
+    Eigen::Vector2d point(0.0015, 0.0);
+    p.beginInsertion(point);
+    for (int k = 1; k <= 20; ++k) {
+      if (point.norm() < 0.001) return k;
+      point = p.nextPoint({point, syntheticWrench(point)}, k);
+    }
+    return 21;
+  };
+  CHECK(attemptsToHole(1.0) == 21);
+  CHECK(attemptsToHole(0.5) <= 4);
+}
+
 static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directions) {
   // A BLS with the experiment's configuration (its 108 nodes) on what the policy feeds
   // it: per-newton contact wrenches, 8 calibration probes at 2 mm, then attempts at 1-5 mm labelled with the

@@ -37,6 +37,7 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.spiral_pitch_m = r.inRange("spiral_pitch_m", 1e-5, 0.01, p.spiral_pitch_m);
   p.spiral_step_m = r.inRange("spiral_step_m", 1e-5, 0.01, p.spiral_step_m);
   p.max_correction_m = r.inRange("max_correction_m", 1e-4, 0.05, p.max_correction_m);
+  p.reversal_step_ratio = r.inRange("reversal_step_ratio", 0.05, 1.0, p.reversal_step_ratio);
   p.torque_step_m = r.inRange("torque_step_m", 1e-5, 0.05, p.calibration_radius_m);
   p.input_scaling = r.oneOf("input_scaling", {"per_newton", "raw"}, p.input_scaling);
   r.finish();

@@ -29,6 +29,11 @@ struct PolicySpec {
   double spiral_pitch_m = 0.001;         ///< radial gap between turns; must be <= the clearance
   double spiral_step_m = 0.001;          ///< arc length between successive spiral probes
   double max_correction_m = 0.008;       ///< learned corrections are clipped to this length (safety)
+  /// A bls* correction that turns back against the previous step (negative dot product) is clipped to this
+  /// fraction of that step's length (1 = off). Near the hole a model that overestimates the distance jumps
+  /// across it and back: measured, bls_rr seed 1 insertion 45 alternated between +-1.1-1.4 mm offsets with
+  /// 2.2-2.8 mm predictions for all 20 attempts. Halving each reversal turns that into a bisection.
+  double reversal_step_ratio = 0.5;
   /// `torque_direction`'s fixed step along the torque-implied direction; the file's default is
   /// calibration_radius_m (the distance of the calibration probes from the centre).
   double torque_step_m = 0.002;

@@ -43,9 +43,11 @@ void BlsPolicy::calibrate(const std::vector<LabelledSample>& samples) {
 }
 
 Eigen::Vector2d BlsPolicy::nextPoint(const AttemptObservation& failed, int) {
-  const Eigen::Vector2d next =
-      failed.point_m + clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
-  return start_m_ + clipCorrection(next - start_m_, spec_.search_radius_m);
+  Eigen::Vector2d step = clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
+  if (step.dot(last_step_m_) < 0) step = clipCorrection(step, spec_.reversal_step_ratio * last_step_m_.norm());
+  const Eigen::Vector2d next = start_m_ + clipCorrection(failed.point_m + step - start_m_, spec_.search_radius_m);
+  last_step_m_ = next - failed.point_m;
+  return next;
 }
 
 void BlsPolicy::endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) {

@@ -1,6 +1,8 @@
 #pragma once
 // The paper's policy (§III.B): a Broad Learning System maps the 6-D contact wrench of a failed attempt
-// to a 2-D correction; the next insertion point is the current one plus the (clipped) correction.
+// to a 2-D correction; the next insertion point is the current one plus the (clipped) correction. A
+// correction that turns back against the previous step is shortened (reversal_step_ratio): a bisection
+// instead of an oscillation across the hole.
 // The next point is kept inside the search disk (search_radius_m around the start point): the robot knows
 // the hole is within its initial uncertainty, and a wild prediction must not walk the peg off the ring.
 //   calibrate:     fit on the K calibration probes (wrench at 2 mm from the centre -> the vector back);
@@ -17,7 +19,10 @@ class BlsPolicy final : public Policy {
   BlsPolicy(const PolicySpec& spec, std::uint64_t seed);
   const char* name() const override { return policyTypeName(spec_.type); }
   void calibrate(const std::vector<LabelledSample>& samples) override;
-  void beginInsertion(const Eigen::Vector2d& start_point_m) override { start_m_ = start_point_m; }
+  void beginInsertion(const Eigen::Vector2d& start_point_m) override {
+    start_m_ = start_point_m;
+    last_step_m_.setZero();
+  }
   Eigen::Vector2d nextPoint(const AttemptObservation& failed, int attempt) override;
   void endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) override;
   std::optional<Eigen::Vector2d> predictCorrection(const Wrench& wrench) const override;
@@ -28,6 +33,7 @@ class BlsPolicy final : public Policy {
   PolicySpec spec_;
   bls::BroadLearningSystem model_;
   Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_step_m_ = Eigen::Vector2d::Zero();  ///< this insertion's previous step (0 before any)
 };
 
 }  // namespace tasks::peg_ring
