@@ -1,5 +1,6 @@
 #include "tasks/peg_ring/reference_policies.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 
