@@ -1,5 +1,6 @@
 // The bounding policies: the calibrated no-learning torque rule and the ground-truth oracle.
 #include <catch2/catch.hpp>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "tasks/experiment_spec.hpp"
