@@ -23,7 +23,8 @@ ArmController::ArmController(const KdlModel& model, const UrdfChain& chain, cons
       period_steps_(std::max(1, static_cast<int>(std::lround(1.0 / (robot.controller_rate_hz * dt_s))))),
       lambda_(robot.singularity_damping_m),
       k_null_(robot.null_space_stiffness_nm_per_rad),
-      d_null_(robot.null_space_damping_nm_s_per_rad) {
+      d_null_(robot.null_space_damping_nm_s_per_rad),
+      joint_ldlt_(model.dof()) {
   const int n = model.dof();
   period_s_ = period_steps_ * dt_s;
   home_ = Eigen::VectorXd::Zero(n);
@@ -39,7 +40,6 @@ ArmController::ArmController(const KdlModel& model, const UrdfChain& chain, cons
   bqd_.resize(n);
   damp_.resize(n);
   posture_.resize(n);
-  joint_ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n);
   mass_.resize(n, n);
   b_.resize(n, n);
   a_.resize(n, n);
