@@ -6,6 +6,16 @@ function(skill_set_warnings target)
   if(SKILL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+
+# Under ASan, Eigen stops trusting malloc's 16-byte alignment and pads its heap blocks by hand
+# (handmade_aligned_malloc). The system libraries built against Eigen without ASan (KDL) free their own
+# matrices through whichever copy of an Eigen template the dynamic linker binds first: ours, which then
+# reads a padding header that is not there (a heap-buffer-overflow inside KDL's IK solver). Keep one
+# allocation scheme on both sides; glibc's and ASan's malloc both return 16-byte-aligned blocks on LP64,
+# as malloc must for max_align_t.
+if(SKILL_FUZZ OR SKILL_SANITIZE)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 endfunction()
 
 if(SKILL_FUZZ)
@@ -16,4 +26,14 @@ if(SKILL_FUZZ)
 elseif(SKILL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Under ASan, Eigen stops trusting malloc's 16-byte alignment and pads its heap blocks by hand
+# (handmade_aligned_malloc). The system libraries built against Eigen without ASan (KDL) free their own
+# matrices through whichever copy of an Eigen template the dynamic linker binds first: ours, which then
+# reads a padding header that is not there (a heap-buffer-overflow inside KDL's IK solver). Keep one
+# allocation scheme on both sides; glibc's and ASan's malloc both return 16-byte-aligned blocks on LP64,
+# as malloc must for max_align_t.
+if(SKILL_FUZZ OR SKILL_SANITIZE)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
