@@ -225,6 +225,17 @@ Trajectory rolloutTrajectory(const SkillSpec& spec, const RolloutOptions& option
 
 Eigen::MatrixXd sampleRollout(const SkillSpec& spec, const RolloutOptions& options, const Eigen::VectorXd& times_s) {
   Rollout rollout(spec, options);
+  // The cost is the span over dt, not the number of samples: one mistyped time (a dropped decimal point)
+  // made a 16-row demo a 25 M-step rollout. Allow kMaxRolloutSteps, or 100 steps per sample for long ones.
+  if (times_s.size() > 0) {
+    const double planned = std::ceil(times_s(times_s.size() - 1) / options.dt_s);
+    const double limit = std::max(static_cast<double>(kMaxRolloutSteps), 100.0 * static_cast<double>(times_s.size()));
+    if (!(planned <= limit))
+      throw optionError("times", "the samples span " + std::to_string(times_s(times_s.size() - 1)) + " s, " +
+                                     std::to_string(planned) + " steps of " + std::to_string(options.dt_s) +
+                                     " s, above the limit of " + std::to_string(limit) + " steps for " +
+                                     std::to_string(times_s.size()) + " samples");
+  }
   Eigen::MatrixXd out(spec.dimension(), times_s.size());
   double t = 0;
   for (Eigen::Index i = 0; i < times_s.size(); ++i) {
