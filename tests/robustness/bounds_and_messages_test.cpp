@@ -70,6 +70,17 @@ TEST_CASE("fit bounds the basis by the demo's samples") {
   ws.expectRefused("fit " + kDemo + " --out s.json --basis 1", "--basis'");
 }
 
+TEST_CASE("a demo whose last time lost its decimal point is refused, naming the demo") {
+  Workspace ws;
+  // 0.114707 typed as 114707: still increasing, so only the span gives it away (a 5.7e7-step fit report).
+  std::string csv = test_support::readAll(shipped("experiments/demos/insert_1.csv"));
+  const auto last = csv.rfind('\n', csv.size() - 2) + 1;
+  csv = csv.substr(0, last) + "114707" + csv.substr(csv.find(',', last));
+  ws.write("typo.csv", csv);
+  ws.expectRefused("fit typo.csv --out s.json --method lwr", "typo.csv: key 't': the rollout to ");
+  ws.expectRefused("fit typo.csv --out s.json --method lwr", "above the limit of 1000000 steps");
+}
+
 TEST_CASE("flag errors name flags that exist") {
   Workspace ws;
   ws.jsonCopy("experiments/peg_ring.json", "exp.json");

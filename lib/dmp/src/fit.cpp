@@ -78,7 +78,12 @@ std::vector<DemoFitReport> evaluateFit(const SkillSpec& spec, const std::vector<
     options.goal = demo.goal;
     options.tau_s = demo.duration_s;
     options.dt_s = std::min(integration_dt_s, 0.5 * maxStableStep_s(spec.k, spec.d, demo.duration_s, Integrator::rk4));
-    const Eigen::MatrixXd x = sampleRollout(spec, options, demo.raw_t_s);
+    Eigen::MatrixXd x;
+    try {
+      x = sampleRollout(spec, options, demo.raw_t_s);
+    } catch (const common::InputError& error) {  // it knows the times, not the file they came from
+      throw common::InputError({demo.source, 0, 0, "t"}, error.message());
+    }
     const Eigen::VectorXd errors = (x - demo.raw_position).colwise().norm();
     DemoFitReport report;
     report.source = demo.source;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/input_error.hpp"
@@ -178,16 +179,24 @@ namespace {
 // million steps of a 3-D skill are 56 MB of samples, and 1000 s at the default step.
 constexpr long long kMaxRolloutSteps = 1'000'000;
 
+// Both rollouts cost their span over dt, whatever the number of samples they return: a plan above the limit is
+// refused before anything is allocated for it.
+[[noreturn]] void throwOverStepBudget(double planned_steps, double limit, const std::string& key, const char* what) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, "%s would take %.6g steps, above the limit of %.0f steps", what, planned_steps, limit);
+  throw optionError(key, buffer);
+}
+
 Trajectory integrate(Rollout& rollout, const SkillSpec& spec, const RolloutOptions& options) {
   const Eigen::Index D = spec.dimension();
   std::vector<double> times{0.0}, pos(rollout.position().data(), rollout.position().data() + D), vel(D, 0.0);
   const double tau = rollout.tau_s();
   const double planned = std::ceil((options.run_on ? options.max_duration_factor : 1.0) * tau / options.dt_s);
-  if (!(planned <= static_cast<double>(kMaxRolloutSteps)))
-    throw optionError(options.tau_s > 0 ? "tau_s" : "dt_s",
-                      "the rollout would take " + std::to_string(planned) + " steps of " + std::to_string(options.dt_s) +
-                          " s over tau = " + std::to_string(tau) + " s, above the limit of " +
-                          std::to_string(kMaxRolloutSteps) + " steps");
+  if (!(planned <= static_cast<double>(kMaxRolloutSteps))) {  // also true for NaN
+    char what[120];
+    std::snprintf(what, sizeof what, "the rollout (tau = %g s, steps of %g s)", tau, options.dt_s);
+    throwOverStepBudget(planned, static_cast<double>(kMaxRolloutSteps), options.tau_s > 0 ? "tau_s" : "dt_s", what);
+  }
   const auto max_steps = static_cast<long long>(std::ceil(options.max_duration_factor * tau / options.dt_s)) + 2;
   for (long long i = 0; i < max_steps && !rollout.done(); ++i) {
     double dt = options.dt_s;
@@ -228,13 +237,15 @@ Eigen::MatrixXd sampleRollout(const SkillSpec& spec, const RolloutOptions& optio
   // The cost is the span over dt, not the number of samples: one mistyped time (a dropped decimal point)
   // made a 16-row demo a 25 M-step rollout. Allow kMaxRolloutSteps, or 100 steps per sample for long ones.
   if (times_s.size() > 0) {
-    const double planned = std::ceil(times_s(times_s.size() - 1) / options.dt_s);
+    const double span_s = times_s(times_s.size() - 1);
+    const double planned = std::ceil(span_s / options.dt_s);
     const double limit = std::max(static_cast<double>(kMaxRolloutSteps), 100.0 * static_cast<double>(times_s.size()));
-    if (!(planned <= limit))
-      throw optionError("times", "the samples span " + std::to_string(times_s(times_s.size() - 1)) + " s, " +
-                                     std::to_string(planned) + " steps of " + std::to_string(options.dt_s) +
-                                     " s, above the limit of " + std::to_string(limit) + " steps for " +
-                                     std::to_string(times_s.size()) + " samples");
+    if (!(planned <= limit)) {
+      char what[120];
+      std::snprintf(what, sizeof what, "the rollout to %lld samples over %g s (steps of %g s)",
+                    static_cast<long long>(times_s.size()), span_s, options.dt_s);
+      throwOverStepBudget(planned, limit, "times", what);
+    }
   }
   Eigen::MatrixXd out(spec.dimension(), times_s.size());
   double t = 0;
