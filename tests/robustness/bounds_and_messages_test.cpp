@@ -54,8 +54,8 @@ TEST_CASE("the XML depth limit is named as such; trees deep enough for real use 
 
 TEST_CASE("rollouts are bounded in steps and must be finite") {
   Workspace ws;
-  ws.expectRefused("rollout " + kSkill + " --out t.csv --tau 1e9", "--tau': the rollout would take");
-  ws.expectRefused("rollout " + kSkill + " --out t.csv --dt 1e-12", "--dt': the rollout would take");
+  ws.expectRefused("rollout " + kSkill + " --out t.csv --tau 1e9", "--tau': the rollout (tau = 1e+09 s, steps of 0.001 s) would take 1e+12 steps");
+  ws.expectRefused("rollout " + kSkill + " --out t.csv --dt 1e-12", "--dt': the rollout (tau = ");
   ws.expectRefused("rollout " + kSkill + " --out t.csv --tau 1e9", "above the limit of 1000000 steps");
   common::Json skill = common::readJsonFile(shipped("experiments/skills/insert.json"));
   for (auto& row : skill["weights"])
