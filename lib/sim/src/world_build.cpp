@@ -124,7 +124,10 @@ void World::Impl::buildRing(common::Random& rng) {
   options.top.in_compound = ring_to_body.inverse();
   options.top.region = {0.5 * r.inner_diameter_m + r.chamfer_m, 0.5 * r.outer_diameter_m};
   ring_collision = detail::registerRingCollision(*dispatcher, ring_shape.shape, options);
-  ring = addBody(ring_shape.shape, r.mass_kg, detail::toBt(pose) * ring_to_body, r.material, &ring_shape.inertia);
+  // Mass 0 makes Bullet's body static; it must then get no inertia either (Bullet would invert it).
+  ring = r.clamped ? addBody(ring_shape.shape, 0.0, detail::toBt(pose) * ring_to_body, r.material)
+                   : addBody(ring_shape.shape, r.mass_kg, detail::toBt(pose) * ring_to_body, r.material,
+                             &ring_shape.inertia);
 }
 
 void World::Impl::buildParts(common::Random& rng) {

@@ -89,6 +89,7 @@ RingSpec parseRing(const JsonReader& r) {
   s.feet = static_cast<int>(r.integerInRange("feet", 3, 64, s.feet));
   s.foot_height_m = r.inRange("foot_height_m", 1e-4, 0.01, s.foot_height_m);
   s.mass_kg = massKg(r, "mass_kg", s.mass_kg);
+  s.clamped = r.boolean("clamped", s.clamped);
   s.material = r.string("material", s.material);
   s.position_m = vec2(r, "position_m", s.position_m);
   s.yaw_rad = r.number("yaw_rad", s.yaw_rad);

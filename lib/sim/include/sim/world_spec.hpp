@@ -60,7 +60,10 @@ struct RingSpec {
   int pieces = 48;
   int feet = 8;                    ///< pads under the sectors carrying the table contact (see README)
   double foot_height_m = 0.0005;
-  double mass_kg = 0.3;
+  double mass_kg = 0.3;            ///< of a free ring (clamped: unused)
+  /// Clamped to the table (a static body that nothing moves), as in an assembly fixture; false: a free body
+  /// of mass_kg standing on its feet, which a hard landing can shove.
+  bool clamped = false;
   std::string material = "steel";
   Eigen::Vector2d position_m{0.5, 0.0};  ///< nominal centre on the table (what the cell layout says)
   double yaw_rad = 0.0;
