@@ -50,10 +50,11 @@ Shove shove(bool clamped) {
 TEST_CASE("a clamped ring does not move under a 30 N shove and holds the peg within its clearance", "[sim][ring]") {
   const Shove s = shove(true);
   CHECK(s.ring_moved_m == 0.0);  // static: not integrated at all
-  // Wall contact at ≈ 25 N (30 N less the impedance spring over the 1 mm clearance), contact stiffness 4e5 N/m:
-  // about 0.06 mm into the wall.
-  CHECK(s.peg_offset_m > 0.0009);
-  CHECK(s.peg_offset_m < 0.0012);
+  // The wall stops the tip near the 1 mm radial clearance: a little short of it, as the 32-sided bore's flats
+  // sit 0.95 mm away and the peg tilts in the rotational impedance; past it by the contact's give at ≈ 25 N
+  // (30 N less the impedance spring over the clearance) and 4e5 N/m, about 0.06 mm.
+  CHECK(s.peg_offset_m > 0.0008);
+  CHECK(s.peg_offset_m < 0.0011);
 }
 
 TEST_CASE("a free ring slides under the same shove until the impedance spring balances the push", "[sim][ring]") {
