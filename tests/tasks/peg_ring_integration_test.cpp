@@ -62,6 +62,24 @@ std::vector<AttemptObservation> observations(const TrialRecord& t) {
 
 }  // namespace
 
+TEST_CASE("the depth success rule ignores the wrench and agrees with the ground truth on every attempt") {
+  // h2 = 1 mN: under the force rule almost nothing would count as inserted. The depth rule does not read it.
+  tasks::ExperimentSpec spec = tasks::loadExperimentSpec(
+      std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+      {"trials.insertions=12", "table.checkpoints=[0]", "table.window=12", "policy.type=bls_frozen",
+       "sensing.success_rule=depth", "sensing.success_threshold_n=0.001"});
+  RunLog log;
+  runPegRing(spec, "bls_frozen", 1,
+             {[&](const RunHeader& h) { log.header = h; }, [&](const TrialRecord& t) { log.trials.push_back(t); }});
+  REQUIRE(log.trials.size() == 12u);
+  const DetectionCounts d = countDetections({log});
+  INFO("TP " << d.true_positive << " FP " << d.false_positive << " TN " << d.true_negative << " FN " << d.false_negative);
+  CHECK(d.false_positive == 0);
+  CHECK(d.false_negative == 0);
+  CHECK(d.true_positive == 12);
+  for (const auto& t : log.trials) CHECK(t.success);
+}
+
 TEST_CASE("peg ring force based success detection agrees with the ground truth") {
   const auto& run = shortRun();
   REQUIRE(run.log.trials.size() == static_cast<std::size_t>(kInsertions));

@@ -14,6 +14,8 @@ constexpr common::EnumNames<PolicyType, 7> kPolicyTypeNames{{{PolicyType::Bls, "
                                                              {PolicyType::Random, "random"},
                                                              {PolicyType::TorqueDirection, "torque_direction"},
                                                              {PolicyType::Oracle, "oracle"}}};
+constexpr common::EnumNames<SuccessRule, 2> kSuccessRuleNames{{{SuccessRule::Force, "force"},
+                                                              {SuccessRule::Depth, "depth"}}};
 constexpr common::EnumNames<DisturbanceSpec::Type, 3> kDisturbanceTypeNames{
     {{DisturbanceSpec::Type::FlangePush, "flange_push"},
      {DisturbanceSpec::Type::RingBump, "ring_bump"},
@@ -86,6 +88,9 @@ SensingSpec parseSensing(const common::JsonReader& r) {
   s.filter_window_s = r.inRange("filter_window_s", 0.0, 1.0, s.filter_window_s);
   s.debounce_s = r.inRange("debounce_s", 0.0, 1.0, s.debounce_s);
   s.success_depth_m = r.inRange("success_depth_m", 0.0, 0.02, s.success_depth_m);
+  s.success_rule = common::readEnum(r, "success_rule", kSuccessRuleNames, s.success_rule);
+  if (s.success_rule == SuccessRule::Depth && !(s.success_depth_m > 0))
+    throw r.error("success_rule", "'depth' needs success_depth_m > 0 (the depth is then the whole test)");
   r.finish();
   return s;
 }
@@ -142,6 +147,8 @@ TableSpec parseTable(const common::JsonReader& r) {
 }  // namespace
 
 const char* policyTypeName(PolicyType type) { return common::enumName(kPolicyTypeNames, type); }
+
+const char* successRuleName(SuccessRule rule) { return common::enumName(kSuccessRuleNames, rule); }
 
 const char* disturbanceTypeName(DisturbanceSpec::Type type) { return common::enumName(kDisturbanceTypeNames, type); }
 

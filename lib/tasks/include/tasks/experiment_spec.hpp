@@ -86,6 +86,13 @@ struct MotionSpec {
 /// an inserted one (measured at the realistic sensor: |f - f_d| = 1.77 N for a peg on the rim 5 mm off,
 /// up to 1.84 N for inserted pegs pressed against the wall): the success test also asks that the tip, by the
 /// robot's own kinematics, is `success_depth_m` below the ring's nominal top face (0 = the force rule only).
+/// `success_rule` depth drops the force rule: on an arm the wrench at rest carries its joints' friction, and
+/// |f - f_d| then overlaps for inserted and not inserted pegs (results/peg_ring_arm/README.md).
+enum class SuccessRule {
+  Force,  ///< "force": the paper's |f - f_d| < h2 after contact, and the depth check if success_depth_m > 0
+  Depth,  ///< "depth": contact and the depth check alone (needs success_depth_m > 0)
+};
+
 struct SensingSpec {
   double contact_threshold_n = 2.0;   ///< h1
   double success_threshold_n = 3.0;   ///< h2
@@ -93,7 +100,10 @@ struct SensingSpec {
   double filter_window_s = 0.005;     ///< moving average of the guard and the timeout decision
   double debounce_s = 0.003;          ///< the guard's crossing must hold this long
   double success_depth_m = 0.0015;    ///< the tip must be this far below the ring's nominal top to succeed
+  SuccessRule success_rule = SuccessRule::Force;
 };
+
+const char* successRuleName(SuccessRule rule);
 
 /// The robot's own errors, each drawn from the run's seed and logged (0 = off). Commanded flange positions
 /// land with the arm's pose repeatability (ISO 9283 RP, quoted as ± the 3σ radius: N(0, (RP/3)²) per axis,

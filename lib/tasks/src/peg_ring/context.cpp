@@ -185,8 +185,9 @@ bool PegRingContext::concludeAttempt() {
   a.contact = decision_contact_;
   a.wrench_distance_n = wrenchDistance(decision_wrench_, success_wrench_, spec_.sensing);
   const bool deep_enough = measuredTip().z() < ring_top_z_m_ - spec_.sensing.success_depth_m;
-  a.detected_success = decision_contact_ && a.wrench_distance_n < spec_.sensing.success_threshold_n &&
-                       (spec_.sensing.success_depth_m <= 0 || deep_enough);
+  const bool force_says = spec_.sensing.success_rule == SuccessRule::Depth ||
+                          a.wrench_distance_n < spec_.sensing.success_threshold_n;
+  a.detected_success = decision_contact_ && force_says && (spec_.sensing.success_depth_m <= 0 || deep_enough);
   const sim::GroundTruth truth = world_->groundTruth();
   a.inserted = truth.peg_inserted;
   a.insertion_depth_m = truth.peg_insertion_depth_m;

@@ -13,7 +13,7 @@ struct AttemptRecord {
   Eigen::Vector2d point_m = Eigen::Vector2d::Zero();  ///< commanded insertion point, world xy
   Wrench wrench = Wrench::Zero();                     ///< the wrench the decision used (after any drift)
   bool contact = false;           ///< |f| > h1 seen during the descent
-  bool detected_success = false;  ///< |f − f_d| < h2 (the force-based decision)
+  bool detected_success = false;  ///< the success test's decision (sensing.success_rule: force, or depth alone)
   double wrench_distance_n = 0;   ///< |f − f_d| with torques over torque_length_m
   bool inserted = false;          ///< ground truth, for evaluation only
   double insertion_depth_m = 0;   ///< ground truth: tip depth below the ring's top face
