@@ -78,15 +78,14 @@ TEST_CASE("bad experiment input names the file and the key") {
   expect(R"(, "world_overrides": ["dt_s"])", {}, "world_overrides");
   expect(R"(, "world_overrides": "dt_s=1")", {}, "world_overrides");
   expect(R"(, "world_overrides": ["nosuch.key=1"])", {}, "world_overrides");
-  expect("", {"sensing.success_rule=vibes"}, "sensing.success_rule': expected one of");
-  expect("", {"sensing.success_rule=depth", "sensing.success_depth_m=0"}, "'depth' needs success_depth_m > 0");
+  expect(R"(, "sensing": {"success_rule": "vibes"})", {}, "sensing.success_rule': expected one of");
+  expect(R"(, "sensing": {"success_rule": "depth", "success_depth_m": 0})", {}, "'depth' needs success_depth_m > 0");
 }
 
 TEST_CASE("the success rule defaults to the paper's force rule; depth is chosen by name") {
   test_support::TempDir dir;
-  const auto path = writeExperiment(dir);
-  CHECK(tasks::loadExperimentSpec(path).sensing.success_rule == tasks::SuccessRule::Force);
-  const auto depth = tasks::loadExperimentSpec(path, {"sensing.success_rule=depth"});
+  CHECK(tasks::loadExperimentSpec(writeExperiment(dir)).sensing.success_rule == tasks::SuccessRule::Force);
+  const auto depth = tasks::loadExperimentSpec(writeExperiment(dir, R"(, "sensing": {"success_rule": "depth"})"));
   CHECK(depth.sensing.success_rule == tasks::SuccessRule::Depth);
   CHECK(std::string(tasks::successRuleName(depth.sensing.success_rule)) == "depth");
 }
