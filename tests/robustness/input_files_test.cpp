@@ -146,3 +146,16 @@ TEST_CASE("table, compare and plot on a malformed summary name it") {
   ws.expectRefused("table s", "s/summary.json: not a summary written by harness run");
   ws.expectRefused("validate s/summary.json", "s/summary.json: not a summary written by harness run");
 }
+
+TEST_CASE("a summary whose intervals are shorter than its means is refused, not read past their end") {
+  // A fuzz finding: the table read ci95[k][1] of a one-element interval (undefined behaviour, caught by UBSan).
+  Workspace ws;
+  ws.write("r/summary.json", R"({"kind": "result", "groups": [{"name": "bls",
+    "table": {"checkpoints": [0], "mean_attempts": [3.0], "ci95": [[2.0]], "per_seed": [[3.0]]},
+    "curve": {"mean_attempts": [3.0], "ci95": [[2.0]]}}]})");
+  ws.write("q/summary.json", R"({"kind": "result", "groups": [{"name": "bls",
+    "table": {"checkpoints": [0, 5], "mean_attempts": [3.0, 2.0], "ci95": [[2.0, 4.0]], "per_seed": [[3.0], [2.0]]},
+    "curve": {"mean_attempts": [3.0, 2.0], "ci95": [[2.0, 4.0]]}}]})");
+  for (const char* cmd : {"table r", "compare r r", "plot r", "table q", "compare q q", "plot q"})
+    ws.expectRefused(cmd, "summary.json: not a summary written by harness run");
+}

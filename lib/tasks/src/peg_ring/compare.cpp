@@ -26,9 +26,9 @@ std::string fmt(double v, int precision = 2) {
 
 std::string meanCell(const Json& t, std::size_t k) {
   if (k >= t.at("mean_attempts").size() || t.at("mean_attempts")[k].is_null()) return "–";
-  const Json& ci = t.at("ci95")[k];
+  const Json& ci = t.at("ci95").at(k);  // .at(): a summary from a file may be of any shape
   std::string s = fmt(t.at("mean_attempts")[k].get<double>());
-  if (!ci[0].is_null()) s += " ± " + fmt((ci[1].get<double>() - ci[0].get<double>()) / 2);
+  if (!ci.at(0).is_null()) s += " ± " + fmt((ci.at(1).get<double>() - ci.at(0).get<double>()) / 2);
   return s;
 }
 

@@ -55,10 +55,10 @@ std::string learningCurve(const fs::path& plots, const Json& summary) {
     const Json& curve = groups[g].at("curve");
     for (std::size_t i = 0; i < curve.at("mean_attempts").size(); ++i) {
       const Json& m = curve.at("mean_attempts")[i];
-      const Json& ci = curve.at("ci95")[i];
+      const Json& ci = curve.at("ci95").at(i);  // .at(): a summary from a file may be of any shape
       if (m.is_null()) continue;
-      const double lo = ci[0].is_null() ? m.get<double>() : ci[0].get<double>();
-      const double hi = ci[1].is_null() ? m.get<double>() : ci[1].get<double>();
+      const double lo = ci.at(0).is_null() ? m.get<double>() : ci.at(0).get<double>();
+      const double hi = ci.at(1).is_null() ? m.get<double>() : ci.at(1).get<double>();
       data << i << ' ' << m.get<double>() << ' ' << lo << ' ' << hi << '\n';
     }
     const fs::path file = plots / ("curve_" + std::to_string(g) + ".dat");

@@ -124,8 +124,10 @@ std::string cell(const Json& mean, const Json& ci) {
   if (mean.is_null()) return "–";
   std::ostringstream s;
   s << std::fixed << std::setprecision(2) << mean.get<double>();
-  if (ci.is_array() && !ci[0].is_null() && !ci[1].is_null())
-    s << " ± " << std::setprecision(2) << (ci[1].get<double>() - ci[0].get<double>()) / 2;
+  // .at(), not []: a summary read from a file may be of any shape, and [] past an array's end is undefined
+  // where .at() throws (the CLI's one-line error for a malformed summary).
+  if (ci.is_array() && !ci.at(0).is_null() && !ci.at(1).is_null())
+    s << " ± " << std::setprecision(2) << (ci.at(1).get<double>() - ci.at(0).get<double>()) / 2;
   return s.str();
 }
 
@@ -179,7 +181,7 @@ std::string tableMarkdown(const Json& summary, bool paper) {
     out << "| " << c << " |";
     for (const auto& g : groups) {
       const Json& t = g.at("table");
-      out << ' ' << (k < t.at("mean_attempts").size() ? cell(t.at("mean_attempts")[k], t.at("ci95")[k]) : "–")
+      out << ' ' << (k < t.at("mean_attempts").size() ? cell(t.at("mean_attempts")[k], t.at("ci95").at(k)) : "–")
           << " |";
     }
     if (paper) {
