@@ -9,6 +9,7 @@
 #include "common/input_error.hpp"
 #include "common/json_file.hpp"
 #include "harness/commands.hpp"
+#include "sim/physics_error.hpp"
 #include "sim/probe.hpp"
 
 namespace harness {
@@ -41,6 +42,23 @@ Grid parseGrid(const std::string& text) {
                                                    "number >= 1), found '" + text + "'");
   g.count = static_cast<int>(count);
   return g;
+}
+
+/// The peg must come down over the table: an offset of 1e300 m is a typo, not a probe. `reach` bounds the
+/// offsets per axis (the offset itself, or R_MAX in both axes for a grid).
+void checkOverTable(const sim::WorldSpec& spec, const Eigen::Vector2d& reach, const char* flag) {
+  const Eigen::Vector2d room = 0.5 * spec.table.size_m.head<2>() - (spec.ring->position_m - spec.table.center_m).cwiseAbs();
+  if ((reach.cwiseAbs().array() <= room.array()).all()) return;
+  std::ostringstream msg;
+  msg << "the peg would come down off the table: the table top reaches " << room.x() << " m in x and " << room.y()
+      << " m in y from the ring axis";
+  throw common::InputError({flag, 0, 0, ""}, msg.str());
+}
+
+/// A world that blows up under a plain descent was given values the solver cannot integrate: bad input,
+/// reported on the world file.
+[[noreturn]] void refuseUnstable(const std::string& world, const sim::PhysicsError& e) {
+  throw common::InputError({world, 0, 0, ""}, std::string("the world is unstable under a probe: ") + e.what());
 }
 
 /// One CSV row per probe: offset, outcome, settled and peak wrench (sensor frame), contact time.
@@ -105,13 +123,19 @@ void addProbeCommand(CLI::App& app) {
     const sim::WorldSpec spec = sim::loadWorldSpec(opt->world, opt->sets);
     if (!spec.ring || spec.tool.type != sim::ToolType::peg)
       throw common::InputError({opt->world, 0, 0, "ring"}, "probe needs a world with a ring and a peg tool");
+    checkOverTable(spec, opt->grid.empty() ? single : Eigen::Vector2d::Constant(g.r_max_m),
+                   opt->grid.empty() ? "--offset" : "--grid");
     if (!opt->grid.empty()) {
       const auto start = std::chrono::steady_clock::now();
       const std::vector<Eigen::Vector2d> offsets = sim::probeGrid(g.r_min_m, g.r_max_m, g.count, opt->seed);
       std::vector<sim::ProbeResult> results;
       long long steps = 0, inserted = 0;
       for (const Eigen::Vector2d& o : offsets) {
-        results.push_back(sim::runProbe(spec, opt->seed, o));  // a PhysicsError: exit 1, nothing written
+        try {
+          results.push_back(sim::runProbe(spec, opt->seed, o));
+        } catch (const sim::PhysicsError& e) {
+          refuseUnstable(opt->world, e);  // nothing written
+        }
         steps += results.back().steps;
         inserted += results.back().inserted ? 1 : 0;
       }
@@ -141,9 +165,7 @@ void addProbeCommand(CLI::App& app) {
              {"wall_s", r.wall_s},
              {"steps_per_second", r.steps_per_second}};
     } catch (const sim::PhysicsError& e) {
-      out = {{"error", e.what()}};
-      std::cout << out.dump() << std::endl;
-      throw;  // a failed trial, not bad input: exit 1
+      refuseUnstable(opt->world, e);
     }
     out["offset_m"] = {single.x(), single.y()};
     out["contact_model"] = sim::toString(spec.contact.model);

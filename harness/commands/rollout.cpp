@@ -86,6 +86,8 @@ void runRollout(const RolloutFlags& flags) {
   } catch (const common::InputError& e) {
     if (!e.where().file.empty()) throw;
     if (e.where().key_path == "skill") throw common::InputError({flags.skill, 0, 0, ""}, e.message());
+    if (e.where().key_path.rfind("skill.", 0) == 0)
+      throw common::InputError({flags.skill, 0, 0, e.where().key_path.substr(6)}, e.message());
     throw flagError(flagFor(e.where().key_path), e.message());
   }
   for (const auto& warning : trajectory.warnings) std::cerr << "harness: warning: " << warning << '\n';

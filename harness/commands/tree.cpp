@@ -15,6 +15,7 @@
 #include "bt/bt.hpp"
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "common/path_probe.hpp"
 #include "harness/commands.hpp"
 #include "tasks/node_registry.hpp"
 
@@ -48,7 +49,7 @@ void renderPng(const std::string& dot_path, const std::string& png_path) {
 /// Output paths are flags: a missing directory is the user's to fix (exit 2), not an internal error.
 void checkOutputPath(const std::string& path, const char* flag) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
+  if (!parent.empty() && !common::isDirectory(parent.string()))
     throw common::InputError({"", 0, 0, flag}, "directory '" + parent.string() + "' of '" + path + "' does not exist");
 }
 

@@ -9,6 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "common/binary_file.hpp"
 #include "common/json_file.hpp"
+#include "common/path_probe.hpp"
 #include "harness/commands.hpp"
 #include "tasks/recording/trial_recording.hpp"
 
@@ -43,9 +44,8 @@ struct RecordedTrial {
 std::vector<RecordedTrial> findTrials(const std::string& dir) {
   const fs::path runs = fs::path(dir) / "runs";
   std::vector<fs::path> files;
-  if (fs::is_directory(runs))
-    for (const auto& e : fs::directory_iterator(runs))
-      if (e.is_regular_file() && e.path().extension() == ".rec") files.push_back(e.path());
+  for (const std::string& e : common::folderEntries(runs.string()))
+    if (fs::path(e).extension() == ".rec" && common::isRegularFile(e)) files.emplace_back(e);
   std::sort(files.begin(), files.end());
   std::vector<RecordedTrial> trials;
   for (const auto& f : files) {
@@ -88,14 +88,14 @@ std::string replaceOnce(std::string text, const std::string& what, const std::st
 }
 
 void writeView(const std::string& dir, const std::string& trial_id, const std::string& out) {
-  if (!fs::is_directory(dir)) throw common::InputError({dir, 0, 0, ""}, "not a result directory");
+  if (!common::isDirectory(dir)) throw common::InputError({dir, 0, 0, ""}, "not a result directory");
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<RecordedTrial> trials = findTrials(dir);
   for (auto& t : trials) t.header = tasks::readTrialRecording(t.path).header;
   if (!trial_id.empty()) trials = {pickTrial(trials, trial_id, dir)};
   Json data;
   const fs::path summary = fs::path(dir) / "summary.json";
-  data["summary"] = fs::exists(summary) ? common::readJsonFile(summary.string()) : Json();
+  data["summary"] = common::pathExists(summary.string()) ? common::readJsonFile(summary.string()) : Json();
   data["trials"] = Json::array();
   for (const auto& t : trials) {
     const std::string bytes = common::readBinaryFile(t.path);

@@ -54,8 +54,15 @@ int runCli(int argc, const char* const* argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // Flag errors are bad input too: one line, exit 2.
-    std::cerr << "harness: " << e.what() << '\n';
+    // Flag errors are bad input too: one line, exit 2. CLI11's own words for a missing command name none.
+    if (app.get_subcommands().empty() && std::string(e.what()).find("subcommand") != std::string::npos) {
+      std::string names;
+      const CLI::App& all = app;
+      for (const CLI::App* sub : all.get_subcommands([](const CLI::App*) { return true; })) names += (names.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "harness: give a command: " << names << " (harness --help describes them)\n";
+    } else {
+      std::cerr << "harness: " << e.what() << '\n';
+    }
     return common::kExitBadInput;
   } catch (const common::InputError& e) {
     std::cerr << "harness: " << e.what() << '\n';

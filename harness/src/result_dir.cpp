@@ -2,11 +2,13 @@
 
 #include <filesystem>
 
+#include "common/path_probe.hpp"
+
 namespace harness {
 
 ResultSummary readResult(const std::string& dir) {
   const std::string path = (std::filesystem::path(dir) / "summary.json").string();
-  if (!std::filesystem::is_directory(dir)) throw common::InputError({dir, 0, 0, ""}, "not a result directory");
+  if (!common::isDirectory(dir)) throw common::InputError({dir, 0, 0, ""}, "not a result directory");
   ResultSummary r;
   r.summary = common::readJsonFile(path);
   const auto kind = r.summary.is_object() ? r.summary.find("kind") : r.summary.end();
@@ -17,11 +19,8 @@ ResultSummary readResult(const std::string& dir) {
 }
 
 common::InputError malformedSummary(const std::string& summary_path, const common::Json::exception& e) {
-  // e.what() is "[json.exception.out_of_range.403] key 'groups' not found": keep what follows the tag.
-  const std::string what = e.what();
-  const auto tag_end = what.find("] ");
-  return common::InputError({summary_path, 0, 0, ""}, "not a summary written by harness run: " +
-                                                         (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+  return common::InputError({summary_path, 0, 0, ""},
+                            "not a summary written by harness run: " + common::describeJsonShapeError(e));
 }
 
 }  // namespace harness

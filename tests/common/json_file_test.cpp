@@ -133,3 +133,26 @@ TEST_CASE("paths inside a file resolve against that file's folder, absolute path
   // A file in the current directory: its siblings are plain relative paths.
   CHECK(common::resolveRelativeTo("exp.json", "world.json") == "world.json");
 }
+
+TEST_CASE("the JSON library's shape errors are described in our words, never its own") {
+  using common::Json;
+  const auto describe = [](auto&& provoke) -> std::string {
+    try {
+      provoke();
+    } catch (const Json::exception& e) {
+      return common::describeJsonShapeError(e);
+    }
+    return "no exception";
+  };
+  const Json number = 3, object = Json::object(), list = Json::array({1});
+  const std::pair<std::string, std::string> cases[] = {
+      {describe([&] { (void)number.at("groups"); }), "a number where an object or a list was expected"},
+      {describe([&] { (void)object.at("groups"); }), "key 'groups' missing"},
+      {describe([&] { (void)list.at(5); }), "a list too short (no element 5)"},
+      {describe([&] { (void)Json("text").get<double>(); }), "a string where a number was expected"},
+  };
+  for (const auto& [got, expected] : cases) {
+    CHECK(got == expected);
+    CHECK(got.find("json.exception") == std::string::npos);
+  }
+}

@@ -62,13 +62,21 @@ TEST_CASE("probe rejects bad input with exit code 2 and one line", "[harness][pr
                                           "probe " + kWorld + " --offset 0,0 --set ring.pieces=3",
                                           "probe " + kWorld + " --offset 0,0 --set contact.modle=rigid",
                                           "probe /no/such/world.json --offset 0,0",
-                                          "probe " + std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json --offset 0,0"};
+                                          "probe " + std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json --offset 0,0",
+                                          "probe " + kWorld + " --offset 1e300,0",
+                                          "probe " + kWorld + " --offset 0,0.5",
+                                          "probe " + kWorld + " --grid 0,2,3 --out /tmp/never.csv"};
   for (const std::string& args : cases) {
     const auto run = harness(args);
     INFO(args << " -> " << run.out);
     CHECK(run.exit_code == 2);
     CHECK(run.out.find('\n') == run.out.size() - 1);
   }
+  // An offset off the table is named as such (the table top is 0.8 m across, the ring at its centre).
+  const auto off = harness("probe " + kWorld + " --offset 0,0.5");
+  CHECK(off.out.find("--offset: the peg would come down off the table: the table top reaches 0.4 m in x and 0.4 m in y") !=
+        std::string::npos);
+  CHECK(harness("probe " + kWorld + " --offset 0,0.39").exit_code != 2);
 }
 
 TEST_CASE("probe --grid writes one CSV row per probe, offsets in the annulus, same seed same file", "[harness][probe]") {

@@ -137,3 +137,49 @@ TEST_CASE("a physics blow-up in the calibration fails the run with its error rec
   REQUIRE(summary.at("failed_runs").size() == 1);
   CHECK_THAT(summary["failed_runs"][0].at("error").get<std::string>(), Contains("physics blow-up"));
 }
+
+TEST_CASE("skill values no controller could run are refused on the skill file's key") {
+  Workspace ws;
+  const common::Json skill = common::readJsonFile(shipped("experiments/skills/insert.json"));
+  const auto variant = [&](const std::string& name, const std::string& key, const common::Json& value) {
+    common::Json s = skill;
+    s[key] = value;
+    ws.write(name, s.dump());
+  };
+  variant("alpha.json", "alpha", 1e300);
+  ws.expectRefused("rollout alpha.json --out t.csv", "alpha.json: key 'alpha': alpha = 1e+300 is above 700");
+  variant("k.json", "k", 1e300);
+  ws.expectRefused("rollout k.json --out t.csv", "k.json: key 'k': k = 1e+300");
+  ws.expectRefused("rollout k.json --out t.csv", "no controller runs faster than 1e-06 s");
+  // The skill's own duration is the file's fault, not --dt's.
+  variant("tau.json", "tau_s", 1e9);
+  ws.expectRefused("rollout tau.json --out t.csv", "tau.json: key 'tau_s': the rollout (tau = 1e+09 s");
+  // A limit is printed as a number, not as 0.000000.
+  ws.expectRefused("rollout " + kSkill + " --out t.csv --dt 0.5", "0.5 s exceeds the rk4 stability limit 0.348");
+  variant("newline.json", "columns", common::Json::array({"x\ny", "y", "z"}));
+  ws.expectRefused("rollout newline.json --out t.csv", "key 'columns[0]': a column name may not hold");
+  variant("twice.json", "columns", common::Json::array({"x", "y", "x"}));
+  ws.expectRefused("rollout twice.json --out t.csv", "key 'columns[2]': column name 'x' given twice");
+  ws.expectRefused("validate twice.json", "column name 'x' given twice");
+}
+
+TEST_CASE("a smoothing window longer than the demo is refused, not clamped") {
+  Workspace ws;
+  ws.expectRefused("fit " + kDemo + " --out s.json --smoothing 1e9", "key '--smoothing': a window of 1e+09 s is longer than the demo");
+}
+
+TEST_CASE("a BLS too large for memory is refused before a batch writes anything") {
+  Workspace ws;
+  ws.jsonCopy("experiments/peg_ring.json", "exp.json");
+  ws.expectRefused("run exp.json --out o --set policy.bls.feature_windows=100000 --set policy.bls.nodes_per_window=100000 " +
+                       std::string(robustness::kTinyRun),
+                   "key 'policy.bls.nodes_per_window': feature_windows x nodes_per_window + enhancement_nodes = 1e+10 nodes");
+  ws.jsonCopy("experiments/peg_ring.json", "wide.json", {"policy.bls.enhancement_nodes=30000"});
+  ws.expectRefused("validate wide.json", "key 'policy.bls.enhancement_nodes'");
+  ws.expectRefused("validate wide.json", "at most 20000 nodes");
+}
+
+TEST_CASE("messages are ours: no command names the commands, no library wording") {
+  Workspace ws;
+  ws.expectRefused("", "harness: give a command: run, fit, rollout");
+}

@@ -67,6 +67,15 @@ TEST_CASE("physically implausible world values are rejected with their range") {
       {"tool.mass_kg=1e7", "expected a mass in (1e-09, 1e+06) kg"},
       {"ring.mass_kg=0", "expected a mass in"},
       {"impedance.stiffness_n_per_m=[1e9, 5000, 5000]", "stable for K < 4 m / dt^2 = 4.8e+06 N/m"},
+      // Issue 29's classes: values no range caught, each refused with the physics behind its bound.
+      {"gravity_m_per_s2=[0, 0, -1e9]", "key 'gravity_m_per_s2': |g| = 1e+09 m/s^2 is beyond 100 m/s^2"},
+      {"materials.steel.linear_stiffness_n_per_m=1e300", "key 'materials.steel.linear_stiffness_n_per_m': stiffness 1e+300 N/m"},
+      {"materials.steel.linear_stiffness_n_per_m=2e12", "beyond any material (at most 1e+12 N/m)"},
+      {"materials.wood.hc_stiffness_n_per_m_pow_n=1e300", "N at 1 mm of penetration, beyond any material"},
+      {"materials.wood.hc_damping_s_per_m=1e300", "key 'materials.wood.hc_damping_s_per_m': expected a number in [0, 10000]"},
+      {"table.size_m=[1e-9, 1, 0.05]", "key 'table.size_m': a size of 1e-09 m is outside [0.0001, 100] m"},
+      {"ring.height_m=1e9", "key 'ring.height_m': a size of 1e+09 m"},
+      {"tool.diameter_m=1e-7", "key 'tool.diameter_m': a size of 1e-07 m"},
   };
   for (const auto& [assignment, fragment] : cases) {
     ws.jsonCopy(kWorld, "world.json", {assignment});
@@ -143,7 +152,7 @@ TEST_CASE("table, compare and plot on a malformed summary name it") {
   ws.write("s/summary.json", R"({"kind": "result", "groups": 3})");
   for (const char* cmd : {"table r", "table --paper r", "compare r r", "plot r"})
     ws.expectRefused(cmd, "r/summary.json: not a summary written by harness run");
-  ws.expectRefused("table s", "s/summary.json: not a summary written by harness run");
+  ws.expectRefused("table s", "s/summary.json: not a summary written by harness run: a number where an object or a list");
   ws.expectRefused("validate s/summary.json", "s/summary.json: not a summary written by harness run");
 }
 
@@ -158,4 +167,16 @@ TEST_CASE("a summary whose intervals are shorter than its means is refused, not 
     "curve": {"mean_attempts": [3.0, 2.0], "ci95": [[2.0, 4.0]]}}]})");
   for (const char* cmd : {"table r", "compare r r", "plot r", "table q", "compare q q", "plot q"})
     ws.expectRefused(cmd, "summary.json: not a summary written by harness run");
+}
+
+TEST_CASE("a path the OS will not look up is bad input naming its key, not a library exception") {
+  // fuzz_experiment's finding: a 700-byte segment (NAME_MAX is 255) made std::filesystem throw
+  // "file name too long" past the parser.
+  Workspace ws;
+  const std::string long_segment(700, 'a');
+  ws.jsonCopy(kExperiment, "exp.json", {"tree=" + long_segment + "/peg_ring.xml"});
+  ws.expectRefused("validate exp.json", "key 'tree': cannot be looked up (file name too long)");
+  ws.expectRefused("run exp.json --out o " + std::string(robustness::kTinyRun), "key 'tree'");
+  ws.expectRefused("table " + long_segment, "not a result directory");
+  ws.expectRefused("validate " + long_segment + ".json", "cannot be looked up: file name too long");
 }

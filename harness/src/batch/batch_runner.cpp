@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/dir_lock.hpp"
+#include "common/path_probe.hpp"
 #include "harness/batch/manifest.hpp"
 #include "harness/batch/process_pool.hpp"
 #include "harness/batch/progress.hpp"
@@ -23,25 +24,23 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 bool holdsRuns(const std::string& dir) {
-  const fs::path runs = fs::path(dir) / "runs";
-  return fs::is_directory(runs) && !fs::is_empty(runs);
+  return common::folderHoldsEntries((fs::path(dir) / "runs").string());
 }
 
 // writeFileAtomic's temporaries ("<file>.tmp.<pid>") that a kill left behind; one batch per directory, so
 // none of them can belong to a live writer.
 void removeStaleTemporaries(const std::string& dir) {
-  for (const fs::path& d : {fs::path(dir), fs::path(dir) / "runs"}) {
-    if (!fs::is_directory(d)) continue;
-    for (const auto& e : fs::directory_iterator(d))
-      if (e.is_regular_file() && e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
-  }
+  for (const fs::path& d : {fs::path(dir), fs::path(dir) / "runs"})
+    for (const std::string& e : common::folderEntries(d.string()))
+      if (fs::path(e).filename().string().find(".tmp.") != std::string::npos && common::isRegularFile(e))
+        common::removeFileIfPresent(e);
 }
 
 // A folder that holds files but no batch is someone else's: never write results into it. (Its lock file,
 // an empty runs/ and temporaries are what a batch killed before writing batch.json leaves.)
 void refuseUnrelatedFolder(const std::string& dir) {
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
+  for (const std::string& entry : common::folderEntries(dir)) {
+    const std::string name = fs::path(entry).filename().string();
     if (name == common::DirLock::kFileName || name == "runs" || name.find(".tmp.") != std::string::npos) continue;
     throw common::InputError({dir, 0, 0, ""},
                              "is not empty and holds no batch (found '" + name + "'): choose a new or empty --out");
@@ -52,14 +51,14 @@ void refuseUnrelatedFolder(const std::string& dir) {
 // describe the same batch and shard. Nothing is written before the checks have passed.
 Manifest settleManifest(const BatchOptions& o, const std::string& out_dir, const Manifest& wanted) {
   const std::string path = manifestPath(out_dir);
-  const bool exists = fs::exists(path);
+  const bool exists = common::pathExists(path);
   if (!o.resume && (exists || holdsRuns(out_dir)))
     throw common::InputError({out_dir, 0, 0, ""}, "already holds a batch; pass --resume to continue it, or choose another --out");
   if (!exists) {
     if (holdsRuns(out_dir))
       throw common::InputError({path, 0, 0, ""}, "missing, but runs/ is not empty: cannot tell which batch to resume");
     refuseUnrelatedFolder(out_dir);
-    fs::create_directories(fs::path(out_dir) / "runs");
+    common::makeFolders((fs::path(out_dir) / "runs").string());
     removeStaleTemporaries(out_dir);
     writeManifest(out_dir, wanted);
     return wanted;
@@ -72,7 +71,7 @@ Manifest settleManifest(const BatchOptions& o, const std::string& out_dir, const
   if (found.shard.index != wanted.shard.index || found.shard.count != wanted.shard.count)
     throw common::InputError({path, 0, 0, "shard"}, "--resume of shard " + found.shard.text() + " given --shard " +
                                                         wanted.shard.text());
-  fs::create_directories(fs::path(out_dir) / "runs");
+  common::makeFolders((fs::path(out_dir) / "runs").string());
   removeStaleTemporaries(out_dir);
   return found;
 }
@@ -148,7 +147,7 @@ BatchReport runLocked(const BatchOptions& o, const Manifest& wanted, BatchPlan p
     report.runs_failed += outcomes[i].kind == ChildOutcome::Kind::Failed ? 1 : 0;
     report.timings.push_back({todo[i].run_id, outcomes[i].wall_time_s});
     const std::string log = runLogPath(out_dir, todo[i]);
-    if (!fs::exists(log)) continue;
+    if (!common::pathExists(log)) continue;
     const tasks::LogStatus st = plan.task->inspectLog(log);
     report.trials_executed += st.trials;
     report.steps_executed += st.steps;

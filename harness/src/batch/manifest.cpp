@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/atomic_file.hpp"
+#include "common/path_probe.hpp"
 
 namespace harness::batch {
 
@@ -52,7 +53,7 @@ std::string manifestPath(const std::string& result_dir) { return (fs::path(resul
 
 Manifest readManifest(const std::string& result_dir) {
   const std::string path = manifestPath(result_dir);
-  if (!fs::is_regular_file(path))
+  if (!common::isRegularFile(path))
     throw common::InputError({path, 0, 0, ""}, "not found: " + result_dir + " is not a directory written by harness run");
   return manifestFromJson(common::readJsonFile(path), path);
 }

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <map>
 
+#include "common/atomic_file.hpp"
+#include "common/path_probe.hpp"
 #include "harness/batch/manifest.hpp"
 #include "harness/batch/result_writer.hpp"
 #include "harness/batch/run_status.hpp"
@@ -38,8 +40,7 @@ MergeReport mergeShards(const std::vector<std::string>& shard_dirs, const std::s
     if (!by_index.count(k))
       throw common::InputError({"SHARD_DIR", 0, 0, ""}, "shard " + std::to_string(k) + "/" + std::to_string(count) +
                                                             " is missing");
-  if (fs::exists(manifestPath(out_dir)) || (fs::is_directory(fs::path(out_dir) / "runs") &&
-                                            !fs::is_empty(fs::path(out_dir) / "runs")))
+  if (common::pathExists(manifestPath(out_dir)) || common::folderHoldsEntries((fs::path(out_dir) / "runs").string()))
     throw common::InputError({out_dir, 0, 0, ""}, "already holds a batch; choose another --out");
 
   Manifest merged = manifests.front();
@@ -55,13 +56,17 @@ MergeReport mergeShards(const std::vector<std::string>& shard_dirs, const std::s
                                  std::string("run ") + runStateName(st.state) + " in shard " + Shard{k, count}.text() +
                                      "; finish it with harness run --resume --shard " + Shard{k, count}.text());
     }
-  fs::create_directories(fs::path(out_dir) / "runs");
+  common::makeFolders((fs::path(out_dir) / "runs").string());
   for (const auto& run : plan.runs) {
     const int k = static_cast<int>(run.index % static_cast<std::size_t>(count)) + 1;
     const std::string& dir = by_index.at(k);
     const auto from = runFiles(dir, plan, run), to = runFiles(out_dir, plan, run);
-    for (std::size_t f = 0; f < from.size(); ++f)
-      if (fs::exists(from[f])) fs::copy_file(from[f], to[f], fs::copy_options::overwrite_existing);
+    for (std::size_t f = 0; f < from.size(); ++f) {
+      if (!common::pathExists(from[f])) continue;
+      std::error_code ec;
+      fs::copy_file(from[f], to[f], fs::copy_options::overwrite_existing, ec);
+      if (ec) throw common::OutputError(to[f], "cannot copy " + from[f], ec.value());
+    }
   }
   writeManifest(out_dir, merged);
   writeResult(out_dir, plan, plan.runs);

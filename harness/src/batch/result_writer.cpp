@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
+#include "common/path_probe.hpp"
 #include "harness/batch/run_status.hpp"
 
 namespace harness::batch {
@@ -18,10 +19,10 @@ Json summarizeRuns(const std::string& result_dir, const BatchPlan& plan, const s
   long long trial_errors = 0;
   for (const auto& run : runs) {
     const std::string failure = runFailurePath(result_dir, run);
-    if (fs::exists(failure)) failed.push_back({{"run_id", run.run_id}, {"error", common::readTextFile(failure)}});
+    if (common::pathExists(failure)) failed.push_back({{"run_id", run.run_id}, {"error", common::readTextFile(failure)}});
     const std::string log = runLogPath(result_dir, run);
     // A run that failed before its header has no log; one that failed later keeps its whole trials.
-    if (!fs::exists(log)) continue;
+    if (!common::pathExists(log)) continue;
     const tasks::LogStatus st = plan.task->inspectLog(log);
     if (!st.header) continue;
     groups.at(run.group).log_paths.push_back(log);

@@ -4,6 +4,7 @@
 
 #include "common/input_error.hpp"
 #include "common/json_file.hpp"
+#include "common/path_probe.hpp"
 
 namespace harness::batch {
 
@@ -48,12 +49,12 @@ RunStatus inspectRun(const std::string& result_dir, const BatchPlan& plan, const
   RunStatus status;
   const std::string path = runLogPath(result_dir, run);
   const std::string failure = runFailurePath(result_dir, run);
-  const bool failed = fs::exists(failure);
+  const bool failed = common::pathExists(failure);
   if (failed && isResourceFailure(common::readTextFile(failure))) {
     status.state = RunState::Incomplete;  // the machine's failure, not the run's: --resume redoes it
     return status;
   }
-  if (!fs::exists(path)) {
+  if (!common::pathExists(path)) {
     status.state = failed ? RunState::Failed : RunState::Missing;
     return status;
   }
@@ -76,7 +77,7 @@ RunStatus inspectRun(const std::string& result_dir, const BatchPlan& plan, const
 }
 
 void discardRun(const std::string& result_dir, const BatchPlan& plan, const PlannedRun& run) {
-  for (const auto& f : runFiles(result_dir, plan, run)) fs::remove(f);
+  for (const auto& f : runFiles(result_dir, plan, run)) common::removeFileIfPresent(f);
 }
 
 }  // namespace harness::batch

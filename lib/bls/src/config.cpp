@@ -1,6 +1,7 @@
 #include "bls/config.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/enum_names.hpp"
@@ -24,6 +25,8 @@ void Config::validate() const {
   if (feature_windows < 1) fail("feature_windows must be >= 1");
   if (nodes_per_window < 1) fail("nodes_per_window must be >= 1");
   if (enhancement_nodes < 0) fail("enhancement_nodes must be >= 0");
+  if (static_cast<double>(feature_windows) * nodes_per_window + enhancement_nodes > kMaxTotalNodes)
+    fail("feature_windows * nodes_per_window + enhancement_nodes must be <= " + std::to_string(kMaxTotalNodes));
   if (!(shrink > 0.0) || !std::isfinite(shrink)) fail("shrink must be finite and > 0");
   if (!(ridge >= 0.0) || !std::isfinite(ridge)) fail("ridge must be finite and >= 0");
   if (update == UpdateMethod::recursive_ridge && !(ridge > 0.0))
@@ -54,6 +57,17 @@ Config configFromJson(const common::JsonReader& reader) {
   c.lasso_iterations = static_cast<int>(reader.integerInRange("lasso_iterations", 1, 100000, c.lasso_iterations));
   c.rank_tolerance = reader.inRange("rank_tolerance", 1e-300, 0.5, c.rank_tolerance);
   reader.finish();
+  // Checked before anything is built: a batch must refuse a model that cannot fit before it writes.
+  const double nodes = static_cast<double>(c.feature_windows) * c.nodes_per_window + c.enhancement_nodes;
+  if (nodes > kMaxTotalNodes) {
+    std::ostringstream msg;
+    msg << "feature_windows x nodes_per_window + enhancement_nodes = " << nodes << " nodes: the model's N x N matrices "
+        << "would take " << nodes * nodes * 8.0 << " bytes each; at most " << kMaxTotalNodes << " nodes ("
+        << kMaxTotalNodes * kMaxTotalNodes * 8.0 / 1e9 << " GB)";
+    throw reader.error(c.enhancement_nodes > c.feature_windows * 1.0 * c.nodes_per_window ? "enhancement_nodes"
+                                                                                          : "nodes_per_window",
+                       msg.str());
+  }
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {

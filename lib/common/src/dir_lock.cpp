@@ -16,6 +16,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "common/path_probe.hpp"
 
 namespace common {
 namespace {
@@ -84,7 +85,7 @@ DirLock DirLock::acquire(const std::string& dir) {
   }
   fs::create_directories(dir, ec);
   if (ec) throw OutputError(dir, "cannot create the result directory", ec.value());
-  if (!fs::is_directory(dir)) throw InputError({dir, 0, 0, ""}, "exists and is not a directory");
+  if (!isDirectory(dir)) throw InputError({dir, 0, 0, ""}, "exists and is not a directory");
   const std::string lock_path = (fs::path(dir) / kFileName).string();
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (true) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/path_probe.hpp"
+
 namespace common {
 namespace {
 
@@ -57,6 +59,32 @@ const char* jsonTypeName(const Json& value) {
   }
 }
 
+std::string describeJsonShapeError(const Json::exception& e) {
+  const std::string what = e.what();
+  const auto tag_end = what.find("] ");
+  const std::string text = tag_end == std::string::npos ? what : what.substr(tag_end + 2);
+  const auto after = [&](const std::string& prefix) {
+    return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : std::string();
+  };
+  // The library's wording for its ids (nlohmann/json 3.x): 304/305 a lookup on a scalar, 302 a get<T>() of
+  // another type, 403 a missing key, 401 an index past the end.
+  if (const std::string t = after("cannot use at() with "); !t.empty()) return "a " + t + " where an object or a list was expected";
+  if (const std::string t = after("cannot use operator[] with a string argument with "); !t.empty())
+    return "a " + t + " where an object was expected";
+  if (const std::string t = after("type must be "); !t.empty()) {
+    const auto but = t.find(", but is ");
+    if (but != std::string::npos) return "a " + t.substr(but + 9) + " where a " + t.substr(0, but) + " was expected";
+  }
+  if (const std::string t = after("key "); !t.empty() && t.size() > 10 && t.substr(t.size() - 10) == " not found")
+    return "key " + t.substr(0, t.size() - 10) + " missing";
+  if (const std::string t = after("array index "); !t.empty()) {
+    const auto sp = t.find(' ');
+    return "a list too short (no element " + t.substr(0, sp) + ")";
+  }
+  if (e.id >= 300 && e.id < 400) return "a value of the wrong type";
+  return "a value of the wrong shape";
+}
+
 std::string resolveRelativeTo(const std::string& base_file, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path p(path);
@@ -65,11 +93,10 @@ std::string resolveRelativeTo(const std::string& base_file, const std::string& p
 }
 
 std::string readTextFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw InputError({path, 0, 0, ""}, "file not found");
-  if (fs::is_directory(status)) throw InputError({path, 0, 0, ""}, "is a directory, expected a file");
+  const PathProbe probe = probePath(path);
+  if (probe.kind == PathKind::missing) throw InputError({path, 0, 0, ""}, "file not found");
+  if (probe.kind == PathKind::directory) throw InputError({path, 0, 0, ""}, "is a directory, expected a file");
+  if (probe.kind == PathKind::unreadable) throw InputError({path, 0, 0, ""}, "cannot be looked up: " + probe.reason);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0, ""}, "cannot open file for reading");
   std::ostringstream buffer;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/input_error.hpp"
@@ -96,10 +97,25 @@ std::vector<DemoFitReport> evaluateFit(const SkillSpec& spec, const std::vector<
   return reports;
 }
 
+// A window longer than a demo would be clamped to it without a word: the user asked for a smoothing the
+// data cannot give.
+void checkSmoothingWindow(const FitOptions& o, const std::vector<Demo>& demos) {
+  for (const Demo& demo : demos) {
+    const double duration_s = demo.t_s(demo.t_s.size() - 1) - demo.t_s(0);
+    if (o.smoothing.window_s > duration_s) {
+      std::ostringstream msg;
+      msg << "a window of " << o.smoothing.window_s << " s is longer than the demo " << demo.source << " ("
+          << duration_s << " s)";
+      throw optionError("smoothing_window_s", msg.str());
+    }
+  }
+}
+
 SkillSpec fitSkill(const std::vector<Demo>& demos, const FitOptions& options) {
   checkOptions(options);
   checkDemos(demos);
   checkBasisCount(options, demos);
+  checkSmoothingWindow(options, demos);
   std::vector<PreparedDemo> prepared;
   std::vector<std::string> warnings;
   for (const Demo& demo : demos) {

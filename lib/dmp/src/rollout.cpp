@@ -104,8 +104,12 @@ void Rollout::init(const SkillSpec& spec, const RolloutOptions& options) {
   max_dt_ = dmp::maxStableStep_s(k_, d_, tau_, integrator_);
   if (!(options.dt_s > 0) || !std::isfinite(options.dt_s)) throw optionError("dt_s", "must be positive");
   if (options.dt_s > max_dt_)
-    throw optionError("dt_s", std::to_string(options.dt_s) + " s exceeds the " + toString(integrator_) +
-                                  " stability limit " + std::to_string(max_dt_) + " s for this skill (k, d, tau)");
+  {
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer, "%g s exceeds the %s stability limit %g s for this skill (k, d, tau = %g s)",
+                  options.dt_s, toString(integrator_), max_dt_, tau_);
+    throw optionError("dt_s", buffer);
+  }
   if (!(options.convergence_tol_m > 0)) throw optionError("convergence_tol_m", "must be positive");
   if (!(options.max_duration_factor >= 1)) throw optionError("max_duration_factor", "must be at least 1");
   if (!(options.phase_stop_gain_per_m2 >= 0) || !std::isfinite(options.phase_stop_gain_per_m2))
@@ -195,7 +199,9 @@ Trajectory integrate(Rollout& rollout, const SkillSpec& spec, const RolloutOptio
   if (!(planned <= static_cast<double>(kMaxRolloutSteps))) {  // also true for NaN
     char what[120];
     std::snprintf(what, sizeof what, "the rollout (tau = %g s, steps of %g s)", tau, options.dt_s);
-    throwOverStepBudget(planned, static_cast<double>(kMaxRolloutSteps), options.tau_s > 0 ? "tau_s" : "dt_s", what);
+    // At fault: the caller's tau if given, else a step the caller chose, else the skill's own tau (its file).
+    const char* key = options.tau_s > 0 ? "tau_s" : options.dt_s != RolloutOptions{}.dt_s ? "dt_s" : "skill.tau_s";
+    throwOverStepBudget(planned, static_cast<double>(kMaxRolloutSteps), key, what);
   }
   const auto max_steps = static_cast<long long>(std::ceil(options.max_duration_factor * tau / options.dt_s)) + 2;
   for (long long i = 0; i < max_steps && !rollout.done(); ++i) {

@@ -1,16 +1,43 @@
 #include "dmp/skill_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
 #include "dmp/fit.hpp"
+#include "dmp/rollout.hpp"
 
 namespace dmp {
 namespace {
 
 using common::Json;
 using common::JsonReader;
+
+constexpr double kMaxAlpha = 700.0, kMinStableStepS = 1e-6;
+
+// The names head the columns of every CSV a rollout writes (t,x,y,z,vx,...): they must stay one field each
+// and tell the columns apart, as the demo CSV's header must.
+void checkColumnNames(const JsonReader& root, const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string key = "columns[" + std::to_string(i) + "]";
+    const std::string& name = names[i];
+    if (name.empty() || name == "t") throw root.error(key, "a column needs a name other than '' and 't'");
+    for (const char c : name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == ',' || c == '"' || c == 0x7f)
+        throw root.error(key, "a column name may not hold a comma, a quote or a control character (a line break)");
+    if (name.front() == ' ' || name.back() == ' ') throw root.error(key, "a column name may not start or end with a space");
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[j] == name) throw root.error(key, "column name '" + name + "' given twice");
+  }
+}
+
+std::string shortNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
 
 Json toArray(const Eigen::VectorXd& v) { return Json(std::vector<double>(v.data(), v.data() + v.size())); }
 
@@ -79,12 +106,25 @@ SkillSpec skillFromJson(const Json& document, const std::string& source) {
   spec.columns = root.strings("columns");
   const auto D = static_cast<Eigen::Index>(spec.columns.size());
   if (D < 1) throw root.error("columns", "need at least one dimension name");
+  checkColumnNames(root, spec.columns);
   if (root.integer("dimension") != D)
     throw root.error("dimension", "does not match the " + std::to_string(D) + " names in 'columns'");
   spec.alpha = root.positive("alpha");
+  // The phase is exp(-alpha t / tau): beyond 700 it is below the smallest normal double before t = tau,
+  // and every basis function past the first sample is unreachable.
+  if (spec.alpha > kMaxAlpha) throw root.error("alpha", "alpha = " + shortNumber(spec.alpha) + " is above " +
+                                                             shortNumber(kMaxAlpha) + ": the phase exp(-alpha t/tau) "
+                                                             "underflows to 0 before t = tau");
   spec.k = root.positive("k");
   spec.d = root.positive("d");
   spec.tau_s = root.positive("tau_s");
+  // A spring and damper that no controller could integrate at the skill's own duration.
+  const double stable_step_s = maxStableStep_s(spec.k, spec.d, spec.tau_s, Integrator::rk4);
+  if (!(stable_step_s >= kMinStableStepS))
+    throw root.error(spec.k >= spec.d * spec.d / 4 ? "k" : "d",
+                     "k = " + shortNumber(spec.k) + ", d = " + shortNumber(spec.d) + " at tau = " +
+                         shortNumber(spec.tau_s) + " s are stable only for steps below " + shortNumber(stable_step_s) +
+                         " s (rk4): no controller runs faster than 1e-06 s");
   const JsonReader basis = root.object("basis");
   spec.basis.centers = basis.vector("centers");
   spec.basis.widths = basis.vector("widths", static_cast<int>(spec.basis.centers.size()));

@@ -25,9 +25,30 @@ Eigen::Vector3d vec3(const JsonReader& r, const std::string& key, const Eigen::V
 Eigen::Vector2d vec2(const JsonReader& r, const std::string& key, const Eigen::Vector2d& fallback) {
   return r.vector(key, 2, fallback);
 }
-Eigen::Vector3d positive3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
+// Body sizes. Below 0.1 mm a body is thinner than what the collision detection resolves (contacts are
+// found within contact.margin_m, up to 0.2 mm, of a surface); above 100 m it is no part of a work cell.
+constexpr double kMinSizeM = 1e-4, kMaxSizeM = 100.0;
+
+std::string sizeRangeError(double v) {
+  std::ostringstream msg;
+  msg << "a size of " << v << " m is outside [" << kMinSizeM << ", " << kMaxSizeM
+      << "] m: below 0.1 mm the collision detection cannot resolve it, above 100 m it is no work cell";
+  return msg.str();
+}
+
+double lengthM(const JsonReader& r, const std::string& key) {
+  const double v = r.number(key);
+  if (!(v >= kMinSizeM && v <= kMaxSizeM)) throw r.error(key, sizeRangeError(v));
+  return v;
+}
+double lengthM(const JsonReader& r, const std::string& key, double fallback) {
+  return r.has(key) ? lengthM(r, key) : fallback;
+}
+
+Eigen::Vector3d size3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
   const Eigen::Vector3d v = vec3(r, key, fallback);
-  if ((v.array() <= 0).any()) throw r.error(key, "every component must be > 0");
+  for (int i = 0; i < 3; ++i)
+    if (!(v[i] >= kMinSizeM && v[i] <= kMaxSizeM)) throw r.error(key, sizeRangeError(v[i]));
   return v;
 }
 Eigen::Vector3d nonNegative3(const JsonReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
@@ -64,25 +85,46 @@ void checkPlausible(const JsonReader& root, const WorldSpec& w) {
     }
 }
 
-MaterialSpec parseMaterial(const JsonReader& r) {
+// Contact laws within what materials can be. The stiffness is bounded through the force it gives at 1 mm
+// of penetration, k (1 mm)^n <= 1e9 N: for the linear law 1e12 N/m, about a diamond anvil's stiffness at a
+// millimetre contact (E* ~ 1e12 Pa), far above steel on steel. Beyond that Bullet's implicit spring is a
+// rigid contact by another name, and a typo (1e300) reaches the solver as a number without meaning.
+// Damping: 1e9 N s/m is critical damping of that stiffness on a 250 t body; a Hunt-Crossley alpha
+// 3 (1 - e) / (2 v) above 1e4 s/m would mean an impact slower than 0.15 mm/s.
+constexpr double kMaxContactForceAt1mmN = 1e9, kMaxLinearDampingNsPerM = 1e9, kMaxHcAlphaSPerM = 1e4;
+
+MaterialSpec parseMaterial(const JsonReader& r, double hc_exponent) {
   MaterialSpec m;
   m.friction = r.inRange("friction", 0.0, 10.0, m.friction);
   m.restitution = r.inRange("restitution", 0.0, 1.0, m.restitution);
-  m.linear_stiffness_n_per_m = r.positive("linear_stiffness_n_per_m", m.linear_stiffness_n_per_m);
-  m.linear_damping_n_s_per_m = r.nonNegative("linear_damping_n_s_per_m", m.linear_damping_n_s_per_m);
-  m.hc_stiffness_n_per_m_pow_n = r.positive("hc_stiffness_n_per_m_pow_n", m.hc_stiffness_n_per_m_pow_n);
-  m.hc_damping_s_per_m = r.nonNegative("hc_damping_s_per_m", m.hc_damping_s_per_m);
+  const auto stiffness = [&](const char* key, double fallback, double n, const char* unit) {
+    const double k = r.positive(key, fallback);
+    const double k_max = kMaxContactForceAt1mmN / std::pow(1e-3, n);
+    if (!(k <= k_max)) {
+      std::ostringstream msg;
+      msg << "stiffness " << k << " " << unit << " gives " << k * std::pow(1e-3, n)
+          << " N at 1 mm of penetration, beyond any material (at most " << k_max << " " << unit << ")";
+      throw r.error(key, msg.str());
+    }
+    return k;
+  };
+  m.linear_stiffness_n_per_m = stiffness("linear_stiffness_n_per_m", m.linear_stiffness_n_per_m, 1.0, "N/m");
+  m.linear_damping_n_s_per_m =
+      r.inRange("linear_damping_n_s_per_m", 0.0, kMaxLinearDampingNsPerM, m.linear_damping_n_s_per_m);
+  m.hc_stiffness_n_per_m_pow_n =
+      stiffness("hc_stiffness_n_per_m_pow_n", m.hc_stiffness_n_per_m_pow_n, hc_exponent, "N/m^n");
+  m.hc_damping_s_per_m = r.inRange("hc_damping_s_per_m", 0.0, kMaxHcAlphaSPerM, m.hc_damping_s_per_m);
   r.finish();
   return m;
 }
 
 RingSpec parseRing(const JsonReader& r) {
   RingSpec s;
-  s.inner_diameter_m = r.positive("inner_diameter_m");
-  s.outer_diameter_m = r.positive("outer_diameter_m", s.outer_diameter_m);
+  s.inner_diameter_m = lengthM(r, "inner_diameter_m");
+  s.outer_diameter_m = lengthM(r, "outer_diameter_m", s.outer_diameter_m);
   if (s.outer_diameter_m <= s.inner_diameter_m)
     throw r.error("outer_diameter_m", "must be larger than inner_diameter_m");
-  s.height_m = r.positive("height_m", s.height_m);
+  s.height_m = lengthM(r, "height_m", s.height_m);
   const double wall_m = 0.5 * (s.outer_diameter_m - s.inner_diameter_m);
   s.chamfer_m = r.inRange("chamfer_m", 0.0, std::min(wall_m, s.height_m) * 0.9, s.chamfer_m);
   s.pieces = static_cast<int>(r.integerInRange("pieces", 32, 512, s.pieces));
@@ -103,17 +145,17 @@ ToolSpec parseTool(const JsonReader& r) {
   ToolSpec t;
   t.type = common::readEnum(r, "type", kToolTypeNames);
   if (t.type == ToolType::peg) {
-    t.diameter_m = r.positive("diameter_m", t.diameter_m);
-    t.length_m = r.positive("length_m", t.length_m);
+    t.diameter_m = lengthM(r, "diameter_m", t.diameter_m);
+    t.length_m = lengthM(r, "length_m", t.length_m);
     t.end_crown_radius_m = r.nonNegative("end_crown_radius_m", t.end_crown_radius_m);
     const double crown = t.end_crown_radius_m;  // ≥ the diameter: a shallow cap, not a dome
     if (crown > 0 && crown < t.diameter_m)
       throw r.error("end_crown_radius_m", "expected 0 (flat) or at least the diameter (" +
                                               std::to_string(t.diameter_m) + " m), found " + std::to_string(crown));
   } else if (t.type == ToolType::sphere) {
-    t.diameter_m = r.positive("diameter_m", t.diameter_m);
+    t.diameter_m = lengthM(r, "diameter_m", t.diameter_m);
   } else {
-    t.size_m = positive3(r, "size_m", t.size_m);
+    t.size_m = size3(r, "size_m", t.size_m);
   }
   t.mass_kg = massKg(r, "mass_kg", t.mass_kg);
   t.material = r.string("material", t.material);
@@ -124,7 +166,7 @@ ToolSpec parseTool(const JsonReader& r) {
 PartsSpec parseParts(const JsonReader& r) {
   PartsSpec p;
   p.count = static_cast<int>(r.integerInRange("count", 0, 1000, p.count));
-  p.size_m = positive3(r, "size_m", p.size_m);
+  p.size_m = size3(r, "size_m", p.size_m);
   p.mass_kg = massKg(r, "mass_kg", p.mass_kg);
   p.material = r.string("material", p.material);
   p.region_min_m = vec2(r, "region_min_m", p.region_min_m);
@@ -221,17 +263,25 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
   w.name = root.string("name", "world");
   w.dt_s = root.inRange("dt_s", 1e-5, 0.01, w.dt_s);
   w.gravity_m_per_s2 = vec3(root, "gravity_m_per_s2", w.gravity_m_per_s2);
+  // 100 m/s^2 (about 10 g) is beyond any cell on a planet's surface; a larger number is a typo that the
+  // solver would integrate into a blow-up.
+  if (!(w.gravity_m_per_s2.norm() <= 100.0))
+  {
+    std::ostringstream msg;
+    msg << "|g| = " << w.gravity_m_per_s2.norm() << " m/s^2 is beyond 100 m/s^2 (about 10 g)";
+    throw root.error("gravity_m_per_s2", msg.str());
+  }
   parseSections(root, w);
 
   const auto materials = root.object("materials");
   for (const auto& item : root.raw("materials").items()) {
-    w.materials[item.key()] = parseMaterial(materials.object(item.key()));
+    w.materials[item.key()] = parseMaterial(materials.object(item.key()), w.contact.hc_exponent);
   }
   materials.finish();
 
   if (root.has("table")) {
     const auto r = root.object("table");
-    w.table.size_m = positive3(r, "size_m", w.table.size_m);
+    w.table.size_m = size3(r, "size_m", w.table.size_m);
     w.table.center_m = vec2(r, "center_m", w.table.center_m);
     w.table.top_z_m = r.number("top_z_m", w.table.top_z_m);
     w.table.material = r.string("material", w.table.material);
@@ -254,7 +304,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
   if (root.has("flange")) {
     const auto r = root.object("flange");
     w.flange.mass_kg = massKg(r, "mass_kg", w.flange.mass_kg);
-    w.flange.size_m = positive3(r, "size_m", w.flange.size_m);
+    w.flange.size_m = size3(r, "size_m", w.flange.size_m);
     w.flange.start_position_m = vec3(r, "start_position_m", w.flange.start_position_m);
     r.finish();
   }

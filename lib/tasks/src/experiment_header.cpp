@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "common/path_probe.hpp"
+
 namespace tasks {
 namespace {
 
@@ -46,7 +48,8 @@ void applyAssignments(ExperimentSource& source, const std::vector<std::string>& 
 
 std::string existingFile(const common::JsonReader& r, const std::string& base, const std::string& key) {
   const std::string p = common::resolveRelativeTo(base, r.string(key));
-  if (!fs::is_regular_file(p)) throw r.error(key, "file not found: " + p);
+  const common::PathProbe probe = common::probePath(p);
+  if (probe.kind != common::PathKind::regular_file) throw r.error(key, common::whyNotAFile(probe, p));
   return p;
 }
 

@@ -24,6 +24,10 @@ UpdateMethod updateMethodFromString(const std::string& name);
 /// Sizes and hyper-parameters. The defaults suit the peg-ring policy: a 6-D wrench in, a 2-D correction
 /// out, 8-16 initial samples (fewer samples than nodes: the wide case, where the ridge term decides the
 /// answer), then a few samples per success over thousands of updates. See lib/bls/README.md.
+/// Total nodes N (feature plus enhancement) a model may have: its N x N matrices (P of the recursive
+/// update, A^T A) are 3.2 GB each at this size. configFromJson and Config::validate refuse more.
+inline constexpr int kMaxTotalNodes = 20000;
+
 struct Config {
   int feature_windows = 10;    ///< n in eq. 14: groups of mapped feature nodes
   int nodes_per_window = 10;   ///< feature nodes per group

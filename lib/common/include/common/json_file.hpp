@@ -95,4 +95,8 @@ void applyOverride(Json& root, const std::string& assignment, const std::string&
 /// A short, one-line description of a JSON value's type ("number", "string", ...).
 const char* jsonTypeName(const Json& value);
 
+/// The JSON library's exception for a document of the wrong shape, in words of ours: "a number where an
+/// object or a list was expected" for "[json.exception.type_error.304] cannot use at() with number".
+std::string describeJsonShapeError(const Json::exception& e);
+
 }  // namespace common

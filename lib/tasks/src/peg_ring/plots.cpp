@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/path_probe.hpp"
 #include "tasks/gnuplot.hpp"
 #include "tasks/peg_ring/paper_reference.hpp"
 #include "tasks/peg_ring/record_json.hpp"
@@ -37,7 +38,7 @@ std::vector<std::vector<tasks::peg_ring::RunLog>> readGroups(const fs::path& dir
     for (const auto& seed : group.at("seeds")) {
       const fs::path log =
           dir / "runs" / (tasks::peg_ring::runId(group.at("name").get<std::string>(), seed.get<std::uint64_t>()) + ".jsonl");
-      if (fs::exists(log)) groups[g].push_back(tasks::peg_ring::readRunLog(log.string()));
+      if (common::pathExists(log.string())) groups[g].push_back(tasks::peg_ring::readRunLog(log.string()));
     }
   }
   return groups;
@@ -171,8 +172,8 @@ std::string attemptPaths(const fs::path& plots, const std::vector<std::vector<ta
 
 std::vector<std::string> plotResult(const std::string& dir, const Json& summary) {
   const fs::path plots = fs::path(dir) / "plots";
-  const bool existed = fs::exists(plots);
-  fs::create_directories(plots);
+  const bool existed = common::pathExists(plots.string());
+  common::makeFolders(plots.string());
   try {
     const auto groups = readGroups(dir, summary);
     const std::string script = learningCurve(plots, summary) + perSeedCurves(plots, summary, groups) +

@@ -153,7 +153,7 @@ TrialRecording decodeTrialRecording(const std::string& bytes, const std::string&
     readShuffled(in, rec.frames, static_cast<std::size_t>(rec.stride));
     readShuffled(in + 4 * rec.frames.size(), rec.contacts, kContactFloats);
   } catch (const common::Json::exception& e) {
-    throw fail("", std::string("malformed header: ") + e.what());
+    throw fail("", "malformed header: " + common::describeJsonShapeError(e));
   }
   return rec;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
+#include "common/path_probe.hpp"
 #include "tasks/gnuplot.hpp"
 #include "tasks/wiping/sweep_plan.hpp"
 #include "tasks/wiping/wiping_runner.hpp"
@@ -25,7 +26,7 @@ Eigen::Vector2d point(const common::Json& xy) { return {xy.at(0).get<double>(), 
 std::string plotWipingRun(const std::string& out_dir, const std::string& run_id, const common::Json& header,
                           const common::Json& result) {
   const fs::path out(out_dir);
-  fs::create_directories(out / "plots");
+  common::makeFolders((out / "plots").string());
   const std::string path_csv = (out / "runs" / (run_id + "-path.csv")).string();
   const std::string parts_csv = (out / "runs" / (run_id + "-parts.csv")).string();
   const std::string png = (out / "plots" / ("path-" + run_id + ".png")).string();
