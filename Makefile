@@ -30,9 +30,10 @@ bench: configure
 
 # Without precompiled headers: besides the sanitizers, this tree checks that every file includes what it uses
 # (the PCH force-includes nlohmann/json, Eigen and Catch2 everywhere else).
+# Line tables only (-g1): sanitizer reports keep file:line, and the tree compiles without full debug info.
 sanitize: deps
-	@cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF \
-	  -DSKILL_PCH=OFF -DSKILL_WERROR=$(WERROR) >/dev/null
+	@cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+	  -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF -DSKILL_PCH=OFF -DSKILL_WERROR=$(WERROR) >/dev/null
 	@cmake --build build/asan -j $(JOBS)
 	@cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
