@@ -1,4 +1,4 @@
-// `harness tree TREE.xml [--png FILE] [--dot FILE] [--trace TRACE.jsonl]`: builds the tree against the
+// `harness tree TREE.xml [--main ID] [--png FILE] [--dot FILE] [--trace TRACE.jsonl]`: builds the tree against the
 // tasks' node registry (so a typo in a node ID or port is caught before a batch runs) and draws it.
 #include <spawn.h>
 #include <sys/wait.h>
@@ -56,7 +56,7 @@ void checkOutputPath(const std::string& path, const char* flag) {
 
 void addTreeCommand(CLI::App& app) {
   struct Options {
-    std::string tree, png, dot, trace;
+    std::string tree, png, dot, trace, main;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("tree", "Validate a behavior tree file; render it with graphviz");
@@ -64,12 +64,13 @@ void addTreeCommand(CLI::App& app) {
   cmd->add_option("--png", opt->png, "Write a picture of the tree (paper Table I symbols)");
   cmd->add_option("--dot", opt->dot, "Write the graphviz source of the picture");
   cmd->add_option("--trace", opt->trace, "Tick trace (JSON Lines) to color the picture by");
+  cmd->add_option("--main", opt->main, "ID of the <BehaviorTree> to build (default: main_tree_to_execute, else the only tree)");
   cmd->callback([opt] {
     if (!opt->png.empty()) checkOutputPath(opt->png, "--png");
     if (!opt->dot.empty()) checkOutputPath(opt->dot, "--dot");
     bt::Factory factory;
     tasks::registerTaskNodes(factory);
-    const bt::Tree tree = factory.createTreeFromFile(opt->tree);
+    const bt::Tree tree = factory.createTreeFromFile(opt->tree, opt->main);
     std::map<std::string, bt::NodeTraceStats> stats;
     if (!opt->trace.empty()) stats = bt::readTraceSummary(opt->trace);
     const std::string dot = bt::toDot(tree, opt->trace.empty() ? nullptr : &stats);

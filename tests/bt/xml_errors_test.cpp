@@ -35,7 +35,7 @@ TEST_CASE("XML errors carry the file and line") {
        4, "cannot have children"},
       {"tree without ID", kHead + "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n<BehaviorTree>\n"
                                   "<AlwaysSuccess/></BehaviorTree></root>",
-       3, "without an ID"},
+       3, "without an ID attribute (the file has several)"},
       {"main tree missing", "<root BTCPP_format=\"4\" main_tree_to_execute=\"Nope\">\n<BehaviorTree ID=\"Main\">"
                             "<AlwaysSuccess/></BehaviorTree></root>",
        1, "names no <BehaviorTree>"},

@@ -22,7 +22,8 @@ const char* fillFor(Status s) {
     case Status::Success: return "#9be39b";
     case Status::Failure: return "#f28b82";
     case Status::Running: return "#fdd663";
-    case Status::Idle: break;
+    case Status::Idle:
+    case Status::Skipped: break;
   }
   return "#ffffff";
 }

@@ -74,12 +74,12 @@ const NodeManifest* Factory::manifest(const std::string& id) const {
   return it == manifests_.end() ? nullptr : &it->second;
 }
 
-Tree Factory::createTreeFromText(const std::string& xml, const std::string& source) const {
-  return TreeBuilder(*this, source).build(xml);
+Tree Factory::createTreeFromText(const std::string& xml, const std::string& source, const std::string& main_tree) const {
+  return TreeBuilder(*this, source).build(xml, main_tree);
 }
 
-Tree Factory::createTreeFromFile(const std::string& path) const {
-  return createTreeFromText(common::readTextFile(path), path);
+Tree Factory::createTreeFromFile(const std::string& path, const std::string& main_tree) const {
+  return createTreeFromText(common::readTextFile(path), path, main_tree);
 }
 
 }  // namespace bt

@@ -23,6 +23,7 @@ Status Node::executeTick() {
       if (category_ == NodeCategory::Condition)
         throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
       break;
+    case Status::Skipped: return result;  // stays Idle: the parent treats it as absent
     case Status::Idle: throw LogicError(path() + ": tick() returned IDLE");
   }
   setStatus(result);

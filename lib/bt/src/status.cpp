@@ -10,12 +10,13 @@ const char* toString(Status status) noexcept {
     case Status::Running: return "RUNNING";
     case Status::Success: return "SUCCESS";
     case Status::Failure: return "FAILURE";
+    case Status::Skipped: return "SKIPPED";
   }
   return "?";
 }
 
 bool parseStatus(const std::string& text, Status& out) noexcept {
-  for (Status s : {Status::Idle, Status::Running, Status::Success, Status::Failure}) {
+  for (Status s : {Status::Idle, Status::Running, Status::Success, Status::Failure, Status::Skipped}) {
     if (text == toString(s)) {
       out = s;
       return true;

@@ -31,7 +31,7 @@ Status Tree::tickOnce() {
   ++context_->tick_index;
   Node& top = root();
   last_status_ = top.executeTick();
-  if (isCompleted(last_status_)) top.haltNode();  // resets to Idle: the next tick starts over
+  if (last_status_ != Status::Running) top.haltNode();  // resets to Idle: the next tick starts over
   return last_status_;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Builds a Tree from BehaviorTree.CPP v4 XML (private to lib/bt).
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "common/input_error.hpp"
 
 namespace tinyxml2 {
+class XMLDocument;
 class XMLElement;
 }
 
@@ -15,15 +17,26 @@ namespace bt {
 
 /// The most nodes a tree may expand to, SubTree copies included.
 inline constexpr std::size_t kMaxTreeNodes = 100000;
+/// How deep <include> may nest (a file including a file including ...).
+inline constexpr int kMaxIncludeDepth = 16;
+/// The ID given to a lone <BehaviorTree> without one.
+inline constexpr const char* kLoneTreeId = "MainTree";
 
 class TreeBuilder {
  public:
-  TreeBuilder(const Factory& factory, std::string source) : factory_(factory), source_(std::move(source)) {}
-  Tree build(const std::string& xml);
+  TreeBuilder(const Factory& factory, std::string source);
+  ~TreeBuilder();
+  /// `main_tree` (if not empty) overrides the file's main_tree_to_execute.
+  Tree build(const std::string& xml, const std::string& main_tree = "");
 
  private:
   common::InputError error(const tinyxml2::XMLElement* at, const std::string& message) const;
-  void collectTrees(const tinyxml2::XMLElement& root);
+  /// Parses one file (the top one or an <include>d one) and collects its trees.
+  const tinyxml2::XMLElement& load(const std::string& xml, const std::string& source, int depth);
+  void include(const tinyxml2::XMLElement& el, int depth);
+  void collectTrees(const tinyxml2::XMLElement& root, int depth);
+  void checkModel(const tinyxml2::XMLElement& model) const;
+  std::string chooseMainTree(const tinyxml2::XMLElement& root, const std::string& main_tree) const;
   const tinyxml2::XMLElement& treeRootElement(const tinyxml2::XMLElement& behavior_tree) const;
   Node& buildNode(const tinyxml2::XMLElement& el, Blackboard& bb, const std::string& path);
   Node& buildSubTree(const tinyxml2::XMLElement& el, Blackboard& bb, const std::string& path);
@@ -35,6 +48,9 @@ class TreeBuilder {
   const Factory& factory_;
   std::string source_;
   Tree tree_;
+  std::vector<std::unique_ptr<tinyxml2::XMLDocument>> docs_;
+  std::map<const tinyxml2::XMLDocument*, std::string> doc_source_;
+  std::vector<std::string> including_;  // canonical paths of the files being read, to catch include cycles
   std::map<std::string, const tinyxml2::XMLElement*> trees_;
   std::vector<std::string> expanding_;  // SubTree IDs on the current path, to catch recursion
 };

@@ -73,9 +73,12 @@ class Factory {
   void registerSimpleCondition(const std::string& id, TickFunction fn, PortsList ports = {});
   void registerManifest(NodeManifest manifest);
 
-  /// `source` names the text in errors. Throws common::InputError for anything wrong with the XML.
-  Tree createTreeFromText(const std::string& xml, const std::string& source = "<text>") const;
-  Tree createTreeFromFile(const std::string& path) const;
+  /// `source` names the text in errors and is the base of relative <include> paths. `main_tree`, if not
+  /// empty, is the <BehaviorTree> to run (else main_tree_to_execute, else the only tree). Throws
+  /// common::InputError for anything wrong with the XML.
+  Tree createTreeFromText(const std::string& xml, const std::string& source = "<text>",
+                          const std::string& main_tree = "") const;
+  Tree createTreeFromFile(const std::string& path, const std::string& main_tree = "") const;
 
   const NodeManifest* manifest(const std::string& id) const;
   const std::map<std::string, NodeManifest>& manifests() const noexcept { return manifests_; }

@@ -54,6 +54,7 @@ struct NodeConfig {
   std::string path;  ///< unique within the tree, e.g. "MainTree/Sequence/Insert"
   int uid = 0;       ///< index in Tree::nodes() (depth-first order)
   int xml_line = 0;
+  std::string source;  ///< the file the node's element is in (an <include>d one, perhaps)
   Blackboard* blackboard = nullptr;
   TreeContext* context = nullptr;
   std::vector<PortBinding> ports;

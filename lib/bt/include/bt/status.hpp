@@ -6,9 +6,11 @@
 
 namespace bt {
 
-enum class Status : std::uint8_t { Idle, Running, Success, Failure };
+/// Skipped is only ever returned by a tick (a `_skipIf`, `_while`, SkipUnlessUpdated, RunOnce): the node
+/// itself stays Idle, and the parent moves on as if the child were not there (BehaviorTree.CPP v4).
+enum class Status : std::uint8_t { Idle, Running, Success, Failure, Skipped };
 
-/// "IDLE", "RUNNING", "SUCCESS", "FAILURE" (BehaviorTree.CPP's spelling, used in traces).
+/// "IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED" (BehaviorTree.CPP's spelling, used in traces).
 const char* toString(Status status) noexcept;
 
 /// Parses the spelling of toString(); returns false for anything else.
