@@ -58,7 +58,7 @@ TEST_CASE("XML errors carry the file and line") {
       {"bad literal", kHead + "<BehaviorTree ID=\"Main\">\n<Timeout msec=\"fast\">\n<AlwaysSuccess/></Timeout>"
                               "</BehaviorTree></root>",
        3, "'fast' is not a int"},
-      {"scripting attribute", kHead + "<BehaviorTree ID=\"Main\">\n<AlwaysSuccess _skipIf=\"x\"/>\n"
+      {"unknown underscore attribute", kHead + "<BehaviorTree ID=\"Main\">\n<AlwaysSuccess _skipWhen=\"x\"/>\n"
                                       "</BehaviorTree></root>",
        3, "not supported"},
       {"explicit tag category", kHead + "<BehaviorTree ID=\"Main\">\n<Condition ID=\"AlwaysSuccess\"/>\n"

@@ -62,6 +62,16 @@ bool Convert<int>::parse(std::string_view text, int& out) {
 }
 std::string Convert<int>::print(const int& value) { return std::to_string(value); }
 
+bool Convert<long long>::parse64(std::string_view text, long long& out) {
+  text = trim(text);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) return false;
+  out = v;
+  return true;
+}
+
 bool Convert<bool>::parse(std::string_view text, bool& out) {
   text = trim(text);
   if (text == "true" || text == "True" || text == "TRUE" || text == "1") return out = true, true;

@@ -1,6 +1,9 @@
 #include "bt/factory.hpp"
 
+#include <iostream>
 #include <stdexcept>
+
+#include "bt/builtin_leaves.hpp"
 
 #include "common/json_file.hpp"
 #include "tree_builder.hpp"
@@ -41,6 +44,51 @@ Factory::Factory() {
   registerNodeType<TimeoutNode>("Timeout");
   registerNodeType<AlwaysSuccessNode>("AlwaysSuccess");
   registerNodeType<AlwaysFailureNode>("AlwaysFailure");
+
+  registerNodeType<AsyncSequenceNode>("AsyncSequence");
+  registerNodeType<AsyncFallbackNode>("AsyncFallback");
+  registerNodeType<ParallelAllNode>("ParallelAll");
+  registerNodeType<IfThenElseNode>("IfThenElse");
+  registerNodeType<WhileDoElseNode>("WhileDoElse");
+  registerNodeType<TryCatchNode>("TryCatch");
+  for (int cases = 2; cases <= 6; ++cases)
+    registerManifest({"Switch" + std::to_string(cases), NodeCategory::Control, SwitchNode::portsFor(cases),
+                      [cases](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
+                        return std::make_unique<SwitchNode>(name, config, cases);
+                      },
+                      {}});
+  NodeManifest star = manifests_.at("SequenceWithMemory");
+  star.id = "SequenceStar";
+  star.deprecated_use = "SequenceWithMemory";
+  registerManifest(std::move(star));
+
+  registerNodeType<KeepRunningUntilFailureNode>("KeepRunningUntilFailure");
+  registerNodeType<DelayNode>("Delay");
+  registerNodeType<RunOnceNode>("RunOnce");
+  registerNodeType<LoopNode<int>>("LoopInt");
+  registerNodeType<LoopNode<double>>("LoopDouble");
+  registerNodeType<LoopNode<bool>>("LoopBool");
+  registerNodeType<LoopNode<std::string>>("LoopString");
+  registerNodeType<PreconditionNode>("Precondition");
+  registerNodeType<EntryUpdatedNode>("SkipUnlessUpdated", Status::Skipped);
+  registerNodeType<EntryUpdatedNode>("WaitValueUpdate", Status::Running);
+
+  registerNodeType<ScriptNode>("Script");
+  registerNodeType<ScriptConditionNode>("ScriptCondition");
+  registerNodeType<SetBlackboardNode>("SetBlackboard");
+  registerNodeType<UnsetBlackboardNode>("UnsetBlackboard");
+  registerNodeType<SleepNode>("Sleep");
+  registerNodeType<WasEntryUpdatedNode>("WasEntryUpdated");
+}
+
+void Factory::registerScriptingEnum(const std::string& name, int value) {
+  if (name.empty()) throw std::logic_error("bt::Factory: empty enum name");
+  enums_[name] = value;
+}
+
+void Factory::warn(const std::string& line) const {
+  if (warn_) warn_(line);
+  else std::cerr << line << '\n';
 }
 
 void Factory::registerManifest(NodeManifest manifest) {
@@ -58,7 +106,8 @@ void Factory::registerSimpleAction(const std::string& id, TickFunction fn, Ports
   registerManifest({id, NodeCategory::Action, std::move(ports),
                     [fn](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
                       return std::make_unique<SimpleActionNode>(name, config, fn);
-                    }});
+                    },
+                    {}});
 }
 
 void Factory::registerSimpleCondition(const std::string& id, TickFunction fn, PortsList ports) {
@@ -66,7 +115,8 @@ void Factory::registerSimpleCondition(const std::string& id, TickFunction fn, Po
   registerManifest({id, NodeCategory::Condition, std::move(ports),
                     [fn](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
                       return std::make_unique<SimpleConditionNode>(name, config, fn);
-                    }});
+                    },
+                    {}});
 }
 
 const NodeManifest* Factory::manifest(const std::string& id) const {

@@ -1,5 +1,7 @@
 #include "bt/node.hpp"
 
+#include "bt/script.hpp"
+
 namespace bt {
 
 void TreeContext::flushPreemptions() {
@@ -14,8 +16,42 @@ Node::Node(std::string name, NodeConfig config, NodeCategory category)
 Node::~Node() = default;
 
 Status Node::executeTick() {
+  if (scripts_ != nullptr) return executeScriptedTick();
+  return record(tick());
+}
+
+// BehaviorTree.CPP v4: _failureIf, _successIf and _skipIf are checked only when the node starts (Idle), and
+// decide instead of tick(); _while also while it runs, and halts it when false. Post-conditions run when
+// the node finishes.
+Status Node::executeScriptedTick() {
+  Status result = Status::Idle;
+  for (int i = 0; i < NodeScripts::kPreCount && result == Status::Idle; ++i) {
+    script::Program* pre = scripts_->pre[i].get();
+    if (pre == nullptr) continue;
+    if (status_ == Status::Idle) {
+      const bool holds = pre->evaluateBool();
+      if (i == NodeScripts::While) {
+        if (!holds) result = Status::Skipped;
+      } else if (holds) {
+        result = i == NodeScripts::FailureIf ? Status::Failure : i == NodeScripts::SuccessIf ? Status::Success
+                                                                                             : Status::Skipped;
+      }
+    } else if (status_ == Status::Running && i == NodeScripts::While && !pre->evaluateBool()) {
+      haltNode();
+      result = Status::Skipped;
+    }
+  }
+  if (result == Status::Idle) result = tick();
+  if (isCompleted(result)) {
+    if (script::Program* p = scripts_->post[result == Status::Success ? NodeScripts::OnSuccess : NodeScripts::OnFailure].get())
+      p->evaluate();
+    if (script::Program* p = scripts_->post[NodeScripts::Always].get()) p->evaluate();
+  }
+  return record(result);
+}
+
+Status Node::record(Status result) {
   ++counts_.ticks;
-  const Status result = tick();
   switch (result) {
     case Status::Success: ++counts_.successes; break;
     case Status::Failure: ++counts_.failures; break;
@@ -31,8 +67,23 @@ Status Node::executeTick() {
 }
 
 void Node::haltNode() {
-  if (status_ == Status::Running) halt();
+  if (status_ == Status::Running) {
+    halt();
+    if (scripts_ != nullptr)
+      if (script::Program* p = scripts_->post[NodeScripts::OnHalted].get()) p->evaluate();
+  }
   setStatus(Status::Idle);
+}
+
+const std::map<std::string, int, std::less<>>& Node::enums() const {
+  static const std::map<std::string, int, std::less<>> kNone;
+  return config_.enums != nullptr ? *config_.enums : kNone;
+}
+
+script::Program& Node::scriptPort(std::string_view port) const {
+  const PortBinding* b = findPort(port);
+  if (b == nullptr || b->program == nullptr) throw LogicError(path() + ": no script port '" + std::string(port) + "'");
+  return *b->program;
 }
 
 void Node::haltChildren(std::size_t first) {

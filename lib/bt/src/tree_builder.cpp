@@ -3,9 +3,12 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
+#include <iostream>
 #include <filesystem>
 
+#include "bt/script.hpp"
 #include "common/json_file.hpp"
 
 namespace bt {
@@ -61,6 +64,22 @@ std::string portList(const PortsList& ports) {
   return out;
 }
 
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+/// A pre/post-condition attribute: its slot in NodeScripts (pre: 0-3, post: 4-7), or -1.
+int scriptSlot(const char* name) {
+  for (int i = 0; i < NodeScripts::kPreCount; ++i)
+    if (std::strcmp(name, NodeScripts::kPreNames[i]) == 0) return i;
+  for (int i = 0; i < NodeScripts::kPostCount; ++i)
+    if (std::strcmp(name, NodeScripts::kPostNames[i]) == 0) return NodeScripts::kPreCount + i;
+  return -1;
+}
+bool scriptAttribute(const char* name) { return scriptSlot(name) >= 0; }
+
 bool ignoredAttribute(const char* name) {
   return std::strcmp(name, "name") == 0 || std::strcmp(name, "_description") == 0;
 }
@@ -94,6 +113,7 @@ const XMLElement& TreeBuilder::load(const std::string& xml, const std::string& s
   docs_.push_back(std::make_unique<tinyxml2::XMLDocument>());
   tinyxml2::XMLDocument& doc = *docs_.back();
   doc_source_[&doc] = source;
+  doc_text_[&doc] = xml;
   if (const tinyxml2::XMLError status = doc.Parse(xml.c_str(), xml.size()); status != tinyxml2::XML_SUCCESS) {
     if (status == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
       throw common::InputError({source, doc.ErrorLineNum(), 0, ""},
@@ -148,6 +168,14 @@ Tree TreeBuilder::build(const std::string& xml, const std::string& main_tree) {
   const XMLElement& top = treeRootElement(*trees_.at(main_id));
   buildNode(top, *tree_.blackboards_.front(), main_id + "/" + displayName(top));
 
+  // After every port has created its entries, so that a script's `:=` types only the keys no port declares.
+  for (const PendingScript& p : scripts_) {
+    try {
+      p.program->bind(*p.node->config_.blackboard, factory_.scriptingEnums());
+    } catch (const script::SyntaxError& e) {
+      throw scriptError(*p.element, p.attribute, e);
+    }
+  }
   for (Node* node : tree_.nodes_) {
     node->afterChildrenAttached();
     if (const std::string problem = node->validate(); !problem.empty())
@@ -270,6 +298,7 @@ NodeConfig TreeBuilder::baseConfig(const XMLElement& el, const std::string& id, 
   config.source = error(&el, "").where().file;
   config.blackboard = &bb;
   config.context = tree_.context_.get();
+  config.enums = &factory_.scriptingEnums();
   return config;
 }
 
@@ -305,9 +334,13 @@ Node& TreeBuilder::buildNode(const XMLElement& el, Blackboard& bb, const std::st
     default:
       if (kids != 0) throw error(&el, "leaf node '" + id + "' (" + toString(manifest->category) + ") cannot have children");
   }
+  if (!manifest->deprecated_use.empty())
+    factory_.warn(error(&el, "").where().file + ":" + std::to_string(el.GetLineNum()) + ": warning: '" + id +
+                  "' is deprecated, use '" + manifest->deprecated_use + "'");
   NodeConfig config = baseConfig(el, id, path, bb);
   config.ports = bindPorts(el, *manifest, bb);
   Node& node = adopt(manifest->builder(displayName(el), config));
+  attachScripts(el, node);
   buildChildren(el, node, bb);
   return node;
 }
@@ -353,6 +386,7 @@ Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, con
       if (on) child_bb.autoremap(parent_bb);
       continue;
     }
+    if (scriptAttribute(key.c_str())) continue;
     if (!key.empty() && key.front() == '_') throw error(&el, "SubTree attribute '" + key + "' is not supported");
     std::string parent_key;
     if (blackboardKey(value, key, parent_key)) child_bb.remap(key, parent_bb, parent_key);
@@ -360,6 +394,7 @@ Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, con
   }
 
   Node& node = adopt(std::make_unique<SubTreeNode>(displayName(el), baseConfig(el, "SubTree", path, parent_bb), id));
+  attachScripts(el, node);
   expanding_.push_back(id);
   const XMLElement& top = treeRootElement(*found->second);
   Node& child = buildNode(top, child_bb, path + "/" + displayName(top));
@@ -373,8 +408,10 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
   for (const XMLAttribute* a = el.FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string name = a->Name();
     if (ignoredAttribute(a->Name()) || (name == "ID" && isExplicitTag(el.Name()))) continue;
-    if (!name.empty() && name.front() == '_')
-      throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported (no scripting pre/post conditions)");
+    if (!name.empty() && name.front() == '_') {
+      if (scriptAttribute(name.c_str()) || name == "_uid" || name == "_fullpath") continue;
+      throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported");
+    }
     const bool declared = std::any_of(manifest.ports.begin(), manifest.ports.end(),
                                       [&](const PortInfo& p) { return p.name == name; });
     if (!declared) throw error(&el, "'" + id + "' has no port '" + name + "' (declared: " + portList(manifest.ports) + ")");
@@ -399,7 +436,11 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
       throw error(&el, "'" + id + "' needs port '" + port.name + "' (" + port.type_name + ")");
     }
     const std::string where = "port '" + port.name + "' of '" + id + "'";
-    if (blackboardKey(text, port.name, b.key)) {
+    if (port.raw_text) {
+      b.literal = std::make_shared<TypedEntry<std::string>>(text);
+      b.entry = b.literal.get();
+      if (port.script) b.program = parseScript(el, port.name, text);
+    } else if (blackboardKey(text, port.name, b.key)) {
       if (b.key.empty()) throw error(&el, where + ": empty blackboard key '{}'");
       Entry* entry = nullptr;
       try {
@@ -417,12 +458,89 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
       if (!port.literal_allowed)
         throw error(&el, where + " has type " + port.type_name + ", which has no literal form: use a {key}");
       b.literal = port.make_entry();
-      if (!b.literal->assignFromText(text)) throw error(&el, where + ": '" + text + "' is not a " + port.type_name);
+      const auto named = factory_.scriptingEnums().find(std::string(trimmed(text)));
+      const bool by_name = named != factory_.scriptingEnums().end() && b.literal->fromNumber(named->second);
+      if (!by_name && !b.literal->assignFromText(text))
+        throw error(&el, where + ": '" + text + "' is not a " + port.type_name);
       b.entry = b.literal.get();
     }
     out.push_back(std::move(b));
   }
   return out;
+}
+
+std::shared_ptr<script::Program> TreeBuilder::parseScript(const XMLElement& el, const std::string& attribute,
+                                                          const std::string& text) const {
+  std::shared_ptr<script::Program> program;
+  try {
+    program = script::Program::parse(text);
+  } catch (const script::SyntaxError& e) {
+    throw scriptError(el, attribute, e);
+  }
+  return program;
+}
+
+void TreeBuilder::attachScripts(const XMLElement& el, Node& node) {
+  for (const XMLAttribute* a = el.FirstAttribute(); a != nullptr; a = a->Next()) {
+    const int slot = scriptSlot(a->Name());
+    if (slot < 0) continue;
+    if (!node.scripts_) node.scripts_ = std::make_unique<NodeScripts>();
+    std::unique_ptr<script::Program>& target = slot < NodeScripts::kPreCount
+                                                   ? node.scripts_->pre[slot]
+                                                   : node.scripts_->post[slot - NodeScripts::kPreCount];
+    try {
+      target = script::Program::parse(a->Value());
+    } catch (const script::SyntaxError& e) {
+      throw scriptError(el, a->Name(), e);
+    }
+    scripts_.push_back({target.get(), &node, &el, a->Name()});
+  }
+  for (const PortBinding& b : node.config_.ports)
+    if (b.program) scripts_.push_back({b.program.get(), &node, &el, b.name});
+}
+
+// tinyxml2 gives elements a line but attributes no position: find the attribute in the document's text,
+// then walk its value as the parser decoded it (an entity such as &amp; is one character of the script).
+common::InputError TreeBuilder::scriptError(const XMLElement& el, const std::string& attribute,
+                                            const script::SyntaxError& e) const {
+  const std::string file = error(&el, "").where().file;
+  const std::string message = attribute + ": " + e.what();
+  const auto it = doc_text_.find(el.GetDocument());
+  if (it == doc_text_.end()) return common::InputError({file, el.GetLineNum(), 0, ""}, message);
+  const std::string& text = it->second;
+  std::size_t pos = 0;
+  for (int line = 1; line < el.GetLineNum() && pos != std::string::npos; ++line) {
+    pos = text.find('\n', pos);
+    if (pos != std::string::npos) ++pos;
+  }
+  if (pos != std::string::npos) pos = text.find(std::string("<") + el.Name(), pos);
+  std::size_t value = std::string::npos;
+  while (pos != std::string::npos && pos < text.size() && text[pos] != '>') {
+    pos = text.find(attribute, pos + 1);
+    if (pos == std::string::npos) break;
+    std::size_t q = pos + attribute.size();
+    const bool starts = std::isspace(static_cast<unsigned char>(text[pos - 1]));
+    while (q < text.size() && std::isspace(static_cast<unsigned char>(text[q]))) ++q;
+    if (!starts || q >= text.size() || text[q] != '=') continue;
+    ++q;
+    while (q < text.size() && std::isspace(static_cast<unsigned char>(text[q]))) ++q;
+    if (q < text.size() && (text[q] == '"' || text[q] == '\'')) value = q + 1;
+    break;
+  }
+  if (value == std::string::npos) return common::InputError({file, el.GetLineNum(), 0, ""}, message);
+  std::size_t raw = value;
+  for (std::size_t decoded = 0; decoded < e.offset() && raw < text.size(); ++decoded) {
+    if (text[raw] == '&') {
+      const std::size_t semi = text.find(';', raw);
+      raw = semi == std::string::npos ? raw + 1 : semi + 1;
+    } else {
+      ++raw;
+    }
+  }
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(raw), '\n'));
+  const std::size_t line_start = text.rfind('\n', raw == 0 ? 0 : raw - 1);
+  const int column = static_cast<int>(raw - (line_start == std::string::npos || raw == 0 ? 0 : line_start + 1)) + 1;
+  return common::InputError({file, line, column, ""}, message);
 }
 
 }  // namespace bt

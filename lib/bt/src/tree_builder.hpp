@@ -14,6 +14,10 @@ class XMLElement;
 }
 
 namespace bt {
+namespace script {
+class Program;
+class SyntaxError;
+}  // namespace script
 
 /// The most nodes a tree may expand to, SubTree copies included.
 inline constexpr std::size_t kMaxTreeNodes = 100000;
@@ -43,6 +47,12 @@ class TreeBuilder {
   void buildChildren(const tinyxml2::XMLElement& el, Node& parent, Blackboard& bb);
   std::vector<PortBinding> bindPorts(const tinyxml2::XMLElement& el, const NodeManifest& manifest, Blackboard& bb) const;
   Node& adopt(std::unique_ptr<Node> node);
+  void attachScripts(const tinyxml2::XMLElement& el, Node& node);
+  std::shared_ptr<script::Program> parseScript(const tinyxml2::XMLElement& el, const std::string& attribute,
+                                               const std::string& text) const;
+  /// file:line:column of the script error inside the attribute's text.
+  common::InputError scriptError(const tinyxml2::XMLElement& el, const std::string& attribute,
+                                 const script::SyntaxError& e) const;
   NodeConfig baseConfig(const tinyxml2::XMLElement& el, const std::string& id, const std::string& path, Blackboard& bb);
 
   const Factory& factory_;
@@ -50,6 +60,14 @@ class TreeBuilder {
   Tree tree_;
   std::vector<std::unique_ptr<tinyxml2::XMLDocument>> docs_;
   std::map<const tinyxml2::XMLDocument*, std::string> doc_source_;
+  std::map<const tinyxml2::XMLDocument*, std::string> doc_text_;
+  struct PendingScript {
+    script::Program* program;
+    Node* node;
+    const tinyxml2::XMLElement* element;
+    std::string attribute;
+  };
+  std::vector<PendingScript> scripts_;  // bound once the whole tree exists
   std::vector<std::string> including_;  // canonical paths of the files being read, to catch include cycles
   std::map<std::string, const tinyxml2::XMLElement*> trees_;
   std::vector<std::string> expanding_;  // SubTree IDs on the current path, to catch recursion

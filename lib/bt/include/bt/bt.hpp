@@ -1,6 +1,7 @@
 #pragma once
 // The behavior-tree engine: BehaviorTree.CPP v4 XML, node semantics and ports; see lib/bt/README.md.
 #include "bt/blackboard.hpp"
+#include "bt/builtin_leaves.hpp"
 #include "bt/control_nodes.hpp"
 #include "bt/convert.hpp"
 #include "bt/decorator_nodes.hpp"
@@ -10,6 +11,7 @@
 #include "bt/leaf_nodes.hpp"
 #include "bt/node.hpp"
 #include "bt/ports.hpp"
+#include "bt/script.hpp"
 #include "bt/status.hpp"
 #include "bt/trace.hpp"
 #include "bt/tree.hpp"

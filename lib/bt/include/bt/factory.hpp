@@ -18,6 +18,7 @@
 #include "bt/control_nodes.hpp"
 #include "bt/decorator_nodes.hpp"
 #include "bt/leaf_nodes.hpp"
+#include "bt/script.hpp"
 #include "bt/tree.hpp"
 
 namespace bt {
@@ -30,6 +31,7 @@ struct NodeManifest {
   NodeCategory category = NodeCategory::Action;
   PortsList ports;
   NodeBuilder builder;
+  std::string deprecated_use;  ///< a deprecated alias: the ID to use instead (a one-line warning when used)
 };
 
 namespace detail {
@@ -50,8 +52,7 @@ constexpr NodeCategory categoryOf() {
 
 class Factory {
  public:
-  /// Registers Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback, Parallel,
-  /// Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful, Repeat, Timeout, AlwaysSuccess, AlwaysFailure.
+  /// Registers the built-in nodes of BehaviorTree.CPP 4.10 (the list is in lib/bt/README.md).
   Factory();
 
   /// Registers node type T under `id`, as BehaviorTree.CPP v4 does: every instance is built as
@@ -67,7 +68,8 @@ class Factory {
     registerManifest({id, detail::categoryOf<T>(), std::move(ports),
                       [args...](const std::string& name, const NodeConfig& config) -> std::unique_ptr<Node> {
                         return std::make_unique<T>(name, config, args...);
-                      }});
+                      },
+                      {}});
   }
   void registerSimpleAction(const std::string& id, TickFunction fn, PortsList ports = {});
   void registerSimpleCondition(const std::string& id, TickFunction fn, PortsList ports = {});
@@ -80,11 +82,20 @@ class Factory {
                           const std::string& main_tree = "") const;
   Tree createTreeFromFile(const std::string& path, const std::string& main_tree = "") const;
 
+  /// A name scripts and port literals read as `value` (BehaviorTree.CPP's registerScriptingEnum).
+  void registerScriptingEnum(const std::string& name, int value);
+  const script::EnumTable& scriptingEnums() const noexcept { return enums_; }
+  /// Where warnings go (deprecated node IDs), one line each; default: std::cerr.
+  void setWarningSink(std::function<void(const std::string&)> sink) { warn_ = std::move(sink); }
+  void warn(const std::string& line) const;
+
   const NodeManifest* manifest(const std::string& id) const;
   const std::map<std::string, NodeManifest>& manifests() const noexcept { return manifests_; }
 
  private:
   std::map<std::string, NodeManifest> manifests_;
+  script::EnumTable enums_;
+  std::function<void(const std::string&)> warn_;
 };
 
 }  // namespace bt

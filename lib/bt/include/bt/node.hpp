@@ -2,6 +2,7 @@
 // The base of every node. A Node is live state (status, counts, bound ports) built by the Factory
 // from a static description (its registered type and XML element); it is owned by its bt::Tree.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -17,6 +18,10 @@ enum class NodeCategory { Action, Condition, Control, Decorator, SubTree };
 const char* toString(NodeCategory category) noexcept;
 
 class Node;
+struct NodeScripts;
+namespace script {
+class Program;
+}
 
 /// Sees every status change of every node of a tree (also resets to Idle and halts).
 class TreeObserver {
@@ -46,6 +51,7 @@ struct PortBinding {
   Entry* entry = nullptr;          ///< blackboard entry or `literal`
   std::shared_ptr<Entry> literal;  ///< owns the value of a literal port
   std::string key;                 ///< blackboard key; empty for a literal
+  std::shared_ptr<script::Program> program;  ///< a script port (Script's code): parsed at creation
 };
 
 /// What a node gets from the Factory at construction (constructor signature: (name, config)).
@@ -57,6 +63,7 @@ struct NodeConfig {
   std::string source;  ///< the file the node's element is in (an <include>d one, perhaps)
   Blackboard* blackboard = nullptr;
   TreeContext* context = nullptr;
+  const std::map<std::string, int, std::less<>>* enums = nullptr;  ///< the factory's scripting enums
   std::vector<PortBinding> ports;
 };
 
@@ -111,6 +118,11 @@ class Node {
   /// The binding of `port`, or nullptr.
   const PortBinding* findPort(std::string_view port) const noexcept;
 
+  /// The parsed script of a script port (see ScriptPort), bound to this node's blackboard.
+  script::Program& scriptPort(std::string_view port) const;
+  /// The pre/post-condition scripts (`_skipIf`, ...), or nullptr: most nodes have none.
+  const NodeScripts* scripts() const noexcept { return scripts_.get(); }
+
   /// Checked after the children are attached; returns an error message, empty if fine.
   virtual std::string validate() const { return {}; }
 
@@ -136,12 +148,16 @@ class Node {
   void haltChildren(std::size_t first = 0);
   void resetChildren() { haltChildren(0); }
   TreeContext& context() const noexcept { return *config_.context; }
+  /// Names registered with Factory::registerScriptingEnum.
+  const std::map<std::string, int, std::less<>>& enums() const;
 
  private:
   friend class TreeBuilder;
   /// Called once by the builder after the children are attached: size per-child state here, so
   /// that ticks never allocate.
   virtual void afterChildrenAttached() {}
+  Status record(Status result);
+  Status executeScriptedTick();
   const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
   Entry& outputEntry(std::string_view port, const std::type_info& type);
   const PortBinding& binding(std::string_view port, const std::type_info& type) const;
@@ -153,6 +169,7 @@ class Node {
   Status status_ = Status::Idle;
   NodeCounts counts_;
   std::vector<Node*> children_;  // owned by the Tree
+  std::unique_ptr<NodeScripts> scripts_;
 };
 
 }  // namespace bt

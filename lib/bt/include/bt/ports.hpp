@@ -25,6 +25,11 @@ struct PortInfo {
   std::shared_ptr<const Entry> default_value;
   std::optional<std::string> default_text;
   std::function<std::unique_ptr<Entry>()> make_entry;  ///< an unwritten entry of the port's type
+  /// The XML text is kept as it is, "{key}" included, for nodes that resolve it themselves
+  /// (SetBlackboard's value, Switch's variable): a std::string literal, never a blackboard binding.
+  bool raw_text = false;
+  /// The XML text is a script, parsed when the tree is built (Node::scriptPort).
+  bool script = false;
 };
 
 using PortsList = std::vector<PortInfo>;
@@ -65,6 +70,20 @@ PortInfo OutputPort(std::string name, std::string default_key, std::string descr
   p.default_text = std::move(default_key);
   return p;
 }
+/// A std::string input whose text the node interprets itself (see PortInfo::raw_text).
+inline PortInfo TextPort(std::string name, std::optional<std::string> default_text, std::string description) {
+  PortInfo p = detail::makePort<std::string>(PortDirection::Input, std::move(name), std::move(description));
+  p.raw_text = true;
+  p.default_text = std::move(default_text);
+  return p;
+}
+/// A script (Script's code, Precondition's if).
+inline PortInfo ScriptPort(std::string name, std::string description) {
+  PortInfo p = TextPort(std::move(name), std::nullopt, std::move(description));
+  p.script = true;
+  return p;
+}
+
 template <class T>
 PortInfo BidirectionalPort(std::string name, std::string description = {}) {
   return detail::makePort<T>(PortDirection::InOut, std::move(name), std::move(description));

@@ -7,3 +7,10 @@ FallbackNode::FallbackNode(std::string name, NodeConfig config)
     : OrderedNode(std::move(name), std::move(config), Status::Success, /*keep_position=*/false) {}
 
 }  // namespace bt
+
+namespace bt {
+
+AsyncFallbackNode::AsyncFallbackNode(std::string name, NodeConfig config)
+    : OrderedNode(std::move(name), std::move(config), Status::Success, /*keep_position=*/false, /*async=*/true) {}
+
+}  // namespace bt

@@ -4,12 +4,18 @@ namespace bt {
 
 Status otherOutcome(Status stop_on) noexcept { return stop_on == Status::Failure ? Status::Success : Status::Failure; }
 
-// Sequence and SequenceWithMemory (stop_on_ = Failure) and Fallback (stop_on_ = Success).
+// Sequence and SequenceWithMemory (stop_on_ = Failure) and Fallback (stop_on_ = Success), and their
+// Async variants.
 Status OrderedNode::tick() {
-  if (status() == Status::Idle) setStatus(Status::Running);
+  if (status() == Status::Idle) {
+    skipped_ = 0;
+    setStatus(Status::Running);
+  }
   const auto& kids = children();
   while (current_ < kids.size()) {
-    const Status s = kids[current_]->executeTick();
+    Node& child = *kids[current_];
+    const bool started_now = child.status() == Status::Idle;
+    const Status s = child.executeTick();
     if (s == Status::Running) return s;
     if (s == stop_on_) {
       if (keep_position_) {
@@ -21,11 +27,16 @@ Status OrderedNode::tick() {
       }
       return s;
     }
+    if (s == Status::Skipped) ++skipped_;
     ++current_;
+    // Yield between children, so that a reactive parent sees the tree between two synchronous steps.
+    if (async_ && s != Status::Skipped && started_now && current_ < kids.size()) return Status::Running;
   }
+  const bool all_skipped = skipped_ == kids.size();
   resetChildren();
   current_ = 0;
-  return otherOutcome(stop_on_);
+  skipped_ = 0;
+  return all_skipped ? Status::Skipped : otherOutcome(stop_on_);
 }
 
 void OrderedNode::halt() {

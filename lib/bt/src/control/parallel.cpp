@@ -49,9 +49,11 @@ Status ParallelNode::tick() {
   const int need_failure = resolveThreshold(read(*failure_count_, "failure_count"), n);
   if (need_success > static_cast<int>(n) || need_failure > static_cast<int>(n))
     throw LogicError(path() + ": thresholds exceed the number of children");
+  std::size_t skipped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (done_[i] == Status::Idle) {
       const Status s = kids[i]->executeTick();
+      skipped += s == Status::Skipped ? 1 : 0;
       if (s == Status::Success) {
         done_[i] = s;
         ++successes_;
@@ -71,6 +73,10 @@ Status ParallelNode::tick() {
       resetChildren();
       return Status::Failure;
     }
+  }
+  if (skipped == n) {
+    clear();
+    return Status::Skipped;
   }
   return Status::Running;
 }

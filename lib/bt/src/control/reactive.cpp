@@ -22,6 +22,7 @@ Status ReactiveNode::tick() {
   }
   const auto& kids = children();
   TreeContext& ctx = context();
+  std::size_t skipped = 0;
   for (std::size_t i = 0; i < kids.size(); ++i) {
     const std::size_t mark = ctx.preempted.size();
     const bool leaving = running_ >= 0 && static_cast<std::size_t>(running_) != i &&
@@ -40,10 +41,11 @@ Status ReactiveNode::tick() {
       running_ = -1;
       return s;
     }
+    if (s == Status::Skipped) ++skipped;
   }
   resetChildren();
   running_ = -1;
-  return otherOutcome(stop_on_);
+  return skipped == kids.size() ? Status::Skipped : otherOutcome(stop_on_);
 }
 
 void ReactiveNode::halt() {

@@ -11,3 +11,10 @@ SequenceWithMemoryNode::SequenceWithMemoryNode(std::string name, NodeConfig conf
     : OrderedNode(std::move(name), std::move(config), Status::Failure, /*keep_position=*/true) {}
 
 }  // namespace bt
+
+namespace bt {
+
+AsyncSequenceNode::AsyncSequenceNode(std::string name, NodeConfig config)
+    : OrderedNode(std::move(name), std::move(config), Status::Failure, /*keep_position=*/false, /*async=*/true) {}
+
+}  // namespace bt

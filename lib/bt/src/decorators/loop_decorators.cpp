@@ -28,7 +28,7 @@ Status RetryNode::tick() {
     const Status s = child().executeTick();
     if (s == Status::Running) return s;
     resetChildren();
-    if (s == Status::Success) {
+    if (s == Status::Success || s == Status::Skipped) {
       tries_ = 0;
       return s;
     }
@@ -55,7 +55,7 @@ Status RepeatNode::tick() {
     const Status s = child().executeTick();
     if (s == Status::Running) return s;
     resetChildren();
-    if (s == Status::Failure) {
+    if (s == Status::Failure || s == Status::Skipped) {
       cycles_ = 0;
       return s;
     }
@@ -102,6 +102,38 @@ Status TimeoutNode::tick() {
     resetChildren();
   }
   return s;
+}
+
+PortsList DelayNode::providedPorts() {
+  return {InputPort<int>("delay_msec", "tree time (ms) to wait before the child is ticked")};
+}
+std::string DelayNode::validate() const {
+  const PortBinding* b = findPort("delay_msec");
+  if (b->entry->written() && static_cast<const TypedEntry<int>&>(*b->entry).value < 0) return "delay_msec must be >= 0";
+  return {};
+}
+
+// The wait is on tree time, with Timeout's slack: delay_msec="50" at a 10 ms period ticks the child on the
+// sixth tick (t = 50 ms).
+Status DelayNode::tick() {
+  if (status() == Status::Idle) setStatus(Status::Running);
+  if (!started_) {
+    started_ = true;
+    start_s_ = now();
+  }
+  if (child().status() == Status::Idle && now() - start_s_ < 1e-3 * read(*msec_, "delay_msec") - kTimeSlack_s)
+    return Status::Running;
+  const Status s = child().executeTick();
+  if (s != Status::Running) {
+    started_ = false;
+    resetChildren();
+  }
+  return s;
+}
+
+void DelayNode::halt() {
+  started_ = false;
+  resetChildren();
 }
 
 void TimeoutNode::halt() {

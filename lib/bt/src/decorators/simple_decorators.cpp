@@ -5,7 +5,7 @@ namespace bt {
 Status InverterNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
   const Status s = child().executeTick();
-  if (s == Status::Running) return s;
+  if (s == Status::Running || s == Status::Skipped) return s;
   resetChildren();
   return s == Status::Success ? Status::Failure : Status::Success;
 }
@@ -13,7 +13,7 @@ Status InverterNode::tick() {
 Status ForceSuccessNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
   const Status s = child().executeTick();
-  if (s == Status::Running) return s;
+  if (s == Status::Running || s == Status::Skipped) return s;
   resetChildren();
   return Status::Success;
 }
@@ -21,9 +21,18 @@ Status ForceSuccessNode::tick() {
 Status ForceFailureNode::tick() {
   if (status() == Status::Idle) setStatus(Status::Running);
   const Status s = child().executeTick();
-  if (s == Status::Running) return s;
+  if (s == Status::Running || s == Status::Skipped) return s;
   resetChildren();
   return Status::Failure;
+}
+
+// A child's Success restarts it on the next tick; only a Failure ends the loop.
+Status KeepRunningUntilFailureNode::tick() {
+  if (status() == Status::Idle) setStatus(Status::Running);
+  const Status s = child().executeTick();
+  if (s == Status::Running || s == Status::Skipped) return s;
+  resetChildren();
+  return s == Status::Success ? Status::Running : Status::Failure;
 }
 
 Status SubTreeNode::tick() {
