@@ -59,7 +59,11 @@ Status Node::record(Status result) {
       if (category_ == NodeCategory::Condition)
         throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
       break;
-    case Status::Skipped: return result;  // stays Idle: the parent treats it as absent
+    case Status::Skipped:
+      // Idle again (a control node set itself Running before finding every child skipped): the parent
+      // treats the node as absent.
+      setStatus(Status::Idle);
+      return result;
     case Status::Idle: throw LogicError(path() + ": tick() returned IDLE");
   }
   setStatus(result);
