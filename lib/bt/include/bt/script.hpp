@@ -72,7 +72,7 @@ class Program {
   double number(const Value& v, const char* op) const;
   Entry& entry(Var& var);
   Value read(Var& var);
-  void write(Var& var, const Value& v);
+  void write(Var& var, const Value& v, bool define);
   Type staticType(int index) const;
   [[noreturn]] void fail(const std::string& message) const;
 

@@ -100,15 +100,24 @@ Type Program::staticType(int index) const {
 void Program::bind(Blackboard& bb, const EnumTable& enums) {
   bb_ = &bb;
   std::vector<bool> assigned(vars_.size(), false);
-  // Creation first, in script order, so that a key defined by `:=` is typed before it is read.
+  for (const Expr& e : exprs_)
+    if (isAssignment(e.op)) assigned[static_cast<std::size_t>(e.var)] = true;
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    if (assigned[i]) continue;
+    if (const auto it = enums.find(vars_[i].key); it != enums.end()) {
+      vars_[i].is_enum = true;
+      vars_[i].enum_value = it->second;
+    }
+  }
+  // Creation next, in script order, so that a key defined by `:=` is typed before it is read. A value of
+  // unknown type (a key not on the blackboard yet) leaves the creation to the first run.
   for (std::size_t i = 0; i < exprs_.size(); ++i) {
     const Expr& e = exprs_[i];
     if (!isAssignment(e.op)) continue;
     Var& v = vars_[static_cast<std::size_t>(e.var)];
-    assigned[static_cast<std::size_t>(e.var)] = true;
     if (enums.count(v.key) != 0) throw SyntaxError(v.offset, "'" + v.key + "' is an enum name: it cannot be assigned");
     v.entry = bb.find(v.key);
-    if (v.entry == nullptr && e.op == Op::Define) {
+    if (v.entry == nullptr && e.op == Op::Define && staticType(e.a) != Type::Unknown) {
       try {
         v.entry = &bb.getOrCreate(v.key, [&] { return makeEntry(staticType(e.a)); });
       } catch (const LogicError& err) {
@@ -128,12 +137,7 @@ void Program::bind(Blackboard& bb, const EnumTable& enums) {
   }
   for (std::size_t i = 0; i < vars_.size(); ++i) {
     Var& v = vars_[i];
-    if (assigned[i]) continue;
-    if (const auto it = enums.find(v.key); it != enums.end()) {
-      v.is_enum = true;
-      v.enum_value = it->second;
-      continue;
-    }
+    if (assigned[i] || v.is_enum) continue;
     v.entry = bb.find(v.key);
     if (v.entry != nullptr && !scriptable(*v.entry))
       throw SyntaxError(v.offset, "key '" + v.key + "' holds " + v.entry->typeName() + ", which scripts cannot read");
@@ -158,7 +162,16 @@ Value Program::read(Var& v) {
   return e.type() == typeid(bool) ? Value::boolean(x != 0.0) : Value::num(x);
 }
 
-void Program::write(Var& v, const Value& value) {
+void Program::write(Var& v, const Value& value, bool define) {
+  if (define && v.entry == nullptr && bb_ != nullptr) {
+    v.entry = bb_->find(v.key);
+    if (v.entry == nullptr) {
+      const Type t = value.kind == Value::Kind::String ? Type::String
+                     : value.kind == Value::Kind::Bool ? Type::Bool
+                                                       : Type::Double;
+      v.entry = &bb_->getOrCreate(v.key, [t] { return makeEntry(t); });
+    }
+  }
   Entry& e = entry(v);
   if (e.asString() != nullptr) {
     if (!e.assignFromText(asText(value))) fail("cannot write key '" + v.key + "'");
@@ -260,7 +273,7 @@ Value Program::eval(int index) {
     case Op::Ternary: return truthy(eval(e.a)) ? eval(e.b) : eval(e.c);
     case Op::Assign: case Op::Define: {
       Value v = eval(e.a);
-      write(vars_[static_cast<std::size_t>(e.var)], v);
+      write(vars_[static_cast<std::size_t>(e.var)], v, e.op == Op::Define);
       return v;
     }
     case Op::AddAssign: case Op::SubAssign: case Op::MulAssign: case Op::DivAssign: {
@@ -270,7 +283,7 @@ Value Program::eval(int index) {
       Value v = old.kind == Value::Kind::String && e.op == Op::AddAssign
                     ? Value::str(old.text + asText(rhs))
                     : Value::num(arith(e.op, number(old, opName(e.op)), number(rhs, opName(e.op))));
-      write(var, v);
+      write(var, v, false);
       return v;
     }
   }

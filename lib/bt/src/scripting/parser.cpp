@@ -83,7 +83,7 @@ class Parser {
   }
 
   int variable(std::string_view name, std::size_t offset) {
-    if (name == "@") fail("'@' must be followed by a key name");
+    if (name == "@") throw SyntaxError(offset, "'@' must be followed by a key name");
     Program::Var v;
     v.key = std::string(name);
     v.offset = offset;
@@ -233,13 +233,15 @@ class Parser {
     }
   }
   int unary() {
-    DepthGuard guard(*this);
     const std::size_t offset = (skipBlanks(), pos_);
-    if (accept("-")) return node(Op::Neg, offset, unary());
     if (at("!=")) fail("expected a value before '!='");
-    if (accept("!") || acceptWord("not")) return node(Op::Not, offset, unary());
-    if (accept("~")) return node(Op::BitNot, offset, unary());
-    return primary();
+    Op op{};
+    if (accept("-")) op = Op::Neg;
+    else if (accept("!") || acceptWord("not")) op = Op::Not;
+    else if (accept("~")) op = Op::BitNot;
+    else return primary();
+    DepthGuard guard(*this);
+    return node(op, offset, unary());
   }
 
   int primary() {
