@@ -64,3 +64,37 @@ TEST_CASE("tickOnce does not allocate after the tree is created") {
   auto probe = std::make_unique<int>(3);
   CHECK(test_support::allocationCount() > after);
 }
+
+TEST_CASE("Scripts over numbers and the 4.10 built-in nodes tick without allocating") {
+  bt::Factory factory;
+  bt::Tree tree = factory.createTreeFromText(bt_test::xmlTree(R"(
+    <Sequence>
+      <Script code="i := 0; x := 0.0; y := 0.0; on := true; mode := 0"/>
+      <KeepRunningUntilFailure><Sequence>
+        <Script code="i += 1; x = x * 0.5 + i / 3; mode = i &amp; 3; on = !(x > 1e9) &amp;&amp; true"/>
+        <IfThenElse><ScriptCondition code="(i &amp; 1) == 0"/><Sleep msec="20"/>
+          <Delay delay_msec="10"><AlwaysSuccess/></Delay></IfThenElse>
+        <Switch3 variable="{mode}" case_1="0" case_2="1" case_3="2">
+          <AlwaysSuccess _post="x += 1"/><Sleep msec="10" _while="on"/>
+          <ForceSuccess><AlwaysFailure _onFailure="x -= 1"/></ForceSuccess><AlwaysSuccess/></Switch3>
+        <WhileDoElse><ScriptCondition code="x > 1 ? true : false"/><AlwaysSuccess/><AlwaysSuccess/></WhileDoElse>
+        <ParallelAll><AlwaysSuccess _skipIf="i > 5"/><Sleep msec="10"/></ParallelAll>
+        <ForceSuccess><TryCatch><AlwaysSuccess _failureIf="(i &amp; 4) != 0"/><AlwaysSuccess/></TryCatch></ForceSuccess>
+        <RunOnce><AlwaysSuccess/></RunOnce>
+        <LoopInt queue="1;2;3" value="{k}"><Script code="y = y + k"/></LoopInt>
+        <Precondition if="i > 0"><AsyncSequence><AlwaysSuccess/><AlwaysSuccess/></AsyncSequence></Precondition>
+        <SkipUnlessUpdated entry="i"><AlwaysSuccess/></SkipUnlessUpdated>
+        <ForceSuccess><WasEntryUpdated entry="i"/></ForceSuccess>
+        <SetBlackboard value="2.5" output_key="y"/>
+      </Sequence></KeepRunningUntilFailure>
+    </Sequence>)"));
+  double t = 0.0;
+  tree.setClock([&t] { return t; });
+  for (int k = 0; k < 50; ++k, t += 0.01) tree.tickOnce();  // every branch has been reached once
+  const long before = test_support::allocationCount();
+  for (int k = 0; k < 2000; ++k, t += 0.01) tree.tickOnce();
+  const long after = test_support::allocationCount();
+  CHECK(after - before == 0);
+  CHECK(tree.blackboard().get<int>("i") > 100);  // the loop did run the scripts
+  CHECK(tree.blackboard().get<double>("y") >= 2.5);  // SetBlackboard ran: y restarts from 2.5 each cycle
+}
