@@ -141,6 +141,11 @@ TEST_CASE("Syntax errors name the exact offset") {
       {"x = and", 4, "found 'and'"},
       {"1e+", 0, "exponent"},
       {std::string(300, '(') + "1" + std::string(300, ')'), 200, "nests more than 200 deep"},
+      {"x := 1" + [] {
+         std::string s;
+         for (int i = 0; i < 600; ++i) s += "+1";
+         return s;
+       }(), 6 + 2 * 499, "more than 500 operations deep"},
   };
   for (const auto& c : cases) {
     INFO(c.code);

@@ -1,12 +1,13 @@
 # libFuzzer targets, in their own build tree (scripts/fuzz: clang, -DSKILL_FUZZ=ON, which compiles the
 # libraries with -fsanitize=fuzzer-no-link,address,undefined and builds nothing but them and these).
 # scripts/fuzz runs each for a fixed budget on a corpus seeded from the shipped files; any finding fails it.
-set(fuzz_targets fuzz_json_specs fuzz_set_override fuzz_experiment fuzz_bt_xml fuzz_demo_csv fuzz_skill_file
-                 fuzz_bls_model)
+set(fuzz_targets fuzz_json_specs fuzz_set_override fuzz_experiment fuzz_bt_xml fuzz_bt_script fuzz_demo_csv
+                 fuzz_skill_file fuzz_bls_model)
 set(fuzz_libs_fuzz_json_specs skill::tasks)
 set(fuzz_libs_fuzz_set_override skill::sim)
 set(fuzz_libs_fuzz_experiment skill::tasks)
 set(fuzz_libs_fuzz_bt_xml skill::tasks)
+set(fuzz_libs_fuzz_bt_script skill::bt)
 set(fuzz_libs_fuzz_demo_csv skill::dmp)
 set(fuzz_libs_fuzz_skill_file skill::dmp)
 set(fuzz_libs_fuzz_bls_model skill::bls)

@@ -22,6 +22,7 @@ struct Program::Expr {
   bool integral = false;       ///< Number: written without a fraction or exponent
   std::string text;            ///< String
   std::size_t offset = 0;      ///< where it starts in the script, for errors
+  int height = 1;              ///< of the subtree rooted here: bounds the evaluation's recursion
 };
 
 struct Program::Var {

@@ -1,5 +1,6 @@
 // Recursive descent over the script text; precedence climbs from assignment (lowest) to unary (highest),
 // as listed in lib/bt/README.md.
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -8,8 +9,10 @@
 
 namespace bt::script {
 
-// Bounds the recursion of the parser and of evaluation (a fuzzed "((((..." must not overflow the stack).
+// Bound the recursion of the parser and of evaluation: a fuzzed "((((..." or "1+1+1+..." must not
+// overflow the stack.
 constexpr int kMaxDepth = 200;
+constexpr int kMaxHeight = 500;
 
 class Parser {
  public:
@@ -51,6 +54,10 @@ class Parser {
   }
 
   int add(Program::Expr e) {
+    for (const int child : {e.a, e.b, e.c})
+      if (child >= 0) e.height = std::max(e.height, 1 + p_.exprs_[static_cast<std::size_t>(child)].height);
+    if (e.height > kMaxHeight)
+      throw SyntaxError(e.offset, "the expression is more than " + std::to_string(kMaxHeight) + " operations deep");
     p_.exprs_.push_back(std::move(e));
     return static_cast<int>(p_.exprs_.size()) - 1;
   }
