@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "bt/btlog.hpp"
 #include "common/input_error.hpp"
 #include "scripted_nodes.hpp"
 
@@ -304,4 +305,17 @@ TEST_CASE("Ports read enum names and vectors as literals") {
   CHECK(weights == std::vector<double>{0.5, 1.0, -2.0});
   CHECK_THROWS_WITH(factory.createTreeFromText(bt_test::xmlTree(R"(<Go speed="SLOW" weights=""/>)")),
                     Contains("'SLOW' is not a int"));
+}
+
+TEST_CASE("The picture and the .btlog tree show scripts and the new control symbols") {
+  Fixture fx;
+  bt::Tree tree = fx.make(R"(<AsyncSequence><Script code="n := 1"/><Act name="x" _skipIf="n &gt; 2"/>
+      <ParallelAll><AlwaysSuccess/></ParallelAll></AsyncSequence>)");
+  const std::string dot = bt::toDot(tree, nullptr);
+  CHECK_THAT(dot, Contains("→ async") && Contains("⇉ all") && Contains("n := 1") && Contains("_skipIf: n > 2"));
+  const std::string xml = bt::btLogTreeXml(tree);
+  CHECK_THAT(xml, Contains("<Script name=\"Script\" _uid=\"2\" code=\"n := 1\"/>"));
+  CHECK_THAT(xml, Contains("_skipIf=\"n &gt; 2\""));
+  // The .btlog's tree is valid input again, scripts included.
+  CHECK(fx.factory.createTreeFromText(xml).nodes().size() == tree.nodes().size());
 }

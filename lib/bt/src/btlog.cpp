@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "bt/decorator_nodes.hpp"
+#include "bt/script.hpp"
 #include "common/binary_file.hpp"
 #include "common/input_error.hpp"
 
@@ -48,8 +49,14 @@ void writeNode(std::ostream& out, const Node& node, int depth, std::vector<const
   if (subtree) out << " ID=\"" << escapeXml(static_cast<const SubTreeNode&>(node).treeId()) << '"';
   out << " name=\"" << escapeXml(node.name()) << "\" _uid=\"" << node.uid() + 1 << '"';
   if (subtree) out << " _fullpath=\"" << escapeXml(node.path()) << '"';
-  for (const PortBinding& p : node.ports())
+  for (const PortBinding& p : node.ports()) {
     if (!p.key.empty()) out << ' ' << escapeXml(p.name) << "=\"{" << escapeXml(p.key) << "}\"";
+    else if (p.program) out << ' ' << escapeXml(p.name) << "=\"" << escapeXml(p.program->text()) << '"';
+  }
+  // The scripts Groot2 shows on the node (a replay without them would hide why a node was skipped).
+  forEachScript(node, [&](const char* attribute, const script::Program& program) {
+    out << ' ' << attribute << "=\"" << escapeXml(program.text()) << '"';
+  });
   if (subtree || node.children().empty()) {
     out << "/>\n";
     if (subtree) subtrees.push_back(&node);

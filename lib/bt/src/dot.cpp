@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "bt/decorator_nodes.hpp"
+#include "bt/script.hpp"
 
 namespace bt {
 namespace {
@@ -66,6 +67,12 @@ void emitNode(std::ostream& out, const Node& node, const std::map<std::string, N
     case NodeCategory::Action: shape = "box"; lines.push_back(node.name()); break;
     case NodeCategory::Condition: shape = "ellipse"; lines.push_back(node.name()); break;
   }
+  if (node.category() != NodeCategory::Decorator)
+    for (const PortBinding& p : node.ports())
+      if (p.program) lines.push_back(p.program->text());  // Script's code, shown as written
+  forEachScript(node, [&](const char* attribute, const script::Program& program) {
+    lines.push_back(std::string(attribute) + ": " + program.text());
+  });
   // Without a trace, control nodes are shaded so they stand apart from the action boxes.
   std::string fill = node.category() == NodeCategory::Control ? "#e8eaed" : "#ffffff";
   if (stats != nullptr) {
@@ -96,6 +103,10 @@ std::string controlSymbol(const std::string& id) {
   if (id == "Fallback") return "?";
   if (id == "ReactiveFallback") return "R?";
   if (id == "Parallel") return "⇉";
+  if (id == "ParallelAll") return "⇉ all";
+  if (id == "AsyncSequence") return "→ async";
+  if (id == "AsyncFallback") return "? async";
+  if (id == "SequenceStar") return "→*";
   return {};
 }
 

@@ -79,6 +79,8 @@ int scriptSlot(const char* name) {
   return -1;
 }
 bool scriptAttribute(const char* name) { return scriptSlot(name) >= 0; }
+/// Written by BehaviorTree.CPP's WriteTreeToXML with metadata (and so in a .btlog's tree).
+bool groot2Metadata(const char* name) { return std::strcmp(name, "_uid") == 0 || std::strcmp(name, "_fullpath") == 0; }
 
 bool ignoredAttribute(const char* name) {
   return std::strcmp(name, "name") == 0 || std::strcmp(name, "_description") == 0;
@@ -232,7 +234,7 @@ void TreeBuilder::collectTrees(const XMLElement& root, int depth) {
     if ((id == nullptr || *id == '\0') && tree_elements == 1 && depth == 0) id = kLoneTreeId;
     if (id == nullptr || *id == '\0') throw error(el, "<BehaviorTree> without an ID attribute (the file has several)");
     for (const XMLAttribute* a = el->FirstAttribute(); a != nullptr; a = a->Next())
-      if (std::strcmp(a->Name(), "ID") != 0 && !ignoredAttribute(a->Name()))
+      if (std::strcmp(a->Name(), "ID") != 0 && !ignoredAttribute(a->Name()) && !groot2Metadata(a->Name()))
         throw error(el, std::string("unknown attribute '") + a->Name() + "' of <BehaviorTree>");
     if (!trees_.emplace(id, el).second) throw error(el, std::string("a second <BehaviorTree ID=\"") + id + "\">");
   }
@@ -386,7 +388,7 @@ Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, con
       if (on) child_bb.autoremap(parent_bb);
       continue;
     }
-    if (scriptAttribute(key.c_str())) continue;
+    if (scriptAttribute(key.c_str()) || groot2Metadata(key.c_str())) continue;
     if (!key.empty() && key.front() == '_') throw error(&el, "SubTree attribute '" + key + "' is not supported");
     std::string parent_key;
     if (blackboardKey(value, key, parent_key)) child_bb.remap(key, parent_bb, parent_key);
@@ -409,7 +411,7 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
     const std::string name = a->Name();
     if (ignoredAttribute(a->Name()) || (name == "ID" && isExplicitTag(el.Name()))) continue;
     if (!name.empty() && name.front() == '_') {
-      if (scriptAttribute(name.c_str()) || name == "_uid" || name == "_fullpath") continue;
+      if (scriptAttribute(name.c_str()) || groot2Metadata(name.c_str())) continue;
       throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported");
     }
     const bool declared = std::any_of(manifest.ports.begin(), manifest.ports.end(),

@@ -98,4 +98,15 @@ struct NodeScripts {
   std::unique_ptr<script::Program> post[kPostCount];
 };
 
+/// Calls fn(attribute name, program) for each pre/post-condition script of `node`.
+template <class Node, class Fn>
+void forEachScript(const Node& node, Fn&& fn) {
+  const NodeScripts* scripts = node.scripts();
+  if (scripts == nullptr) return;
+  for (int i = 0; i < NodeScripts::kPreCount; ++i)
+    if (scripts->pre[i]) fn(NodeScripts::kPreNames[i], *scripts->pre[i]);
+  for (int i = 0; i < NodeScripts::kPostCount; ++i)
+    if (scripts->post[i]) fn(NodeScripts::kPostNames[i], *scripts->post[i]);
+}
+
 }  // namespace bt
