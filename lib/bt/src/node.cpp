@@ -11,19 +11,47 @@ void TreeContext::flushPreemptions() {
 }
 
 Node::Node(std::string name, NodeConfig config, NodeCategory category)
-    : name_(std::move(name)), config_(std::move(config)), category_(category) {}
+    : category_(category), name_(std::move(name)), config_(std::move(config)) {}
 
 Node::~Node() = default;
 
+inline Status Node::record(Status result) {
+  ++counts_.ticks;
+  // Success and Failure first, without a jump table: they are what nearly every tick returns.
+  if (result == Status::Success) {
+    ++counts_.successes;
+  } else if (result == Status::Failure) {
+    ++counts_.failures;
+  } else if (result != Status::Running || category_ == NodeCategory::Condition) {
+    return recordUnusual(result);
+  }
+  setStatus(result);
+  return result;
+}
+
+Status Node::recordUnusual(Status result) {
+  switch (result) {
+    case Status::Running:
+      throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
+    case Status::Skipped:
+      // Idle again (a control node set itself Running before finding every child skipped): the parent
+      // treats the node as absent.
+      setStatus(Status::Idle);
+      return result;
+    default: throw LogicError(path() + ": tick() returned IDLE");
+  }
+}
+
 Status Node::executeTick() {
-  if (scripts_ != nullptr) return executeScriptedTick();
+  // Most nodes have no scripts: one predictable branch, and record() inlined here.
+  if (__builtin_expect(scripts_ != nullptr, 0)) return executeScriptedTick();
   return record(tick());
 }
 
 // BehaviorTree.CPP v4: _failureIf, _successIf and _skipIf are checked only when the node starts (Idle), and
 // decide instead of tick(); _while also while it runs, and halts it when false. Post-conditions run when
 // the node finishes.
-Status Node::executeScriptedTick() {
+__attribute__((noinline)) Status Node::executeScriptedTick() {
   Status result = Status::Idle;
   for (int i = 0; i < NodeScripts::kPreCount && result == Status::Idle; ++i) {
     script::Program* pre = scripts_->pre[i].get();
@@ -50,25 +78,6 @@ Status Node::executeScriptedTick() {
   return record(result);
 }
 
-Status Node::record(Status result) {
-  ++counts_.ticks;
-  switch (result) {
-    case Status::Success: ++counts_.successes; break;
-    case Status::Failure: ++counts_.failures; break;
-    case Status::Running:
-      if (category_ == NodeCategory::Condition)
-        throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
-      break;
-    case Status::Skipped:
-      // Idle again (a control node set itself Running before finding every child skipped): the parent
-      // treats the node as absent.
-      setStatus(Status::Idle);
-      return result;
-    case Status::Idle: throw LogicError(path() + ": tick() returned IDLE");
-  }
-  setStatus(result);
-  return result;
-}
 
 void Node::haltNode() {
   if (status_ == Status::Running) {

@@ -157,19 +157,21 @@ class Node {
   /// that ticks never allocate.
   virtual void afterChildrenAttached() {}
   Status record(Status result);
+  Status recordUnusual(Status result);
   Status executeScriptedTick();
   const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
   Entry& outputEntry(std::string_view port, const std::type_info& type);
   const PortBinding& binding(std::string_view port, const std::type_info& type) const;
   [[noreturn]] void unwrittenPort(const char* port) const;
 
+  // What a tick touches first, together at the front of the object.
+  Status status_ = Status::Idle;
+  NodeCategory category_;
+  NodeCounts counts_;
+  std::unique_ptr<NodeScripts> scripts_;
+  std::vector<Node*> children_;  // owned by the Tree
   std::string name_;
   NodeConfig config_;
-  NodeCategory category_;
-  Status status_ = Status::Idle;
-  NodeCounts counts_;
-  std::vector<Node*> children_;  // owned by the Tree
-  std::unique_ptr<NodeScripts> scripts_;
 };
 
 }  // namespace bt

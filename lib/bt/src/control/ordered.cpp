@@ -14,7 +14,7 @@ Status OrderedNode::tick() {
   const auto& kids = children();
   while (current_ < kids.size()) {
     Node& child = *kids[current_];
-    const bool started_now = child.status() == Status::Idle;
+    const bool started_now = async_ && child.status() == Status::Idle;
     const Status s = child.executeTick();
     if (s == Status::Running) return s;
     if (s == stop_on_) {
@@ -30,7 +30,7 @@ Status OrderedNode::tick() {
     if (s == Status::Skipped) ++skipped_;
     ++current_;
     // Yield between children, so that a reactive parent sees the tree between two synchronous steps.
-    if (async_ && s != Status::Skipped && started_now && current_ < kids.size()) return Status::Running;
+    if (started_now && s != Status::Skipped && current_ < kids.size()) return Status::Running;
   }
   const bool all_skipped = skipped_ == kids.size();
   resetChildren();
