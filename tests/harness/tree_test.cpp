@@ -74,3 +74,19 @@ TEST_CASE("harness tree colors nodes by the last status in a trace") {
   CHECK(b.exit_code == 2);
   CHECK_THAT(b.output, Contains(bad + ":1:"));
 }
+
+TEST_CASE("harness tree --main picks one of several trees; without it the error lists them") {
+  test_support::TempDir dir;
+  const std::string tree = dir.write("two.xml", "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"A\"><AlwaysSuccess/>"
+                                                "</BehaviorTree>\n<BehaviorTree ID=\"B\"><Sequence><AlwaysSuccess/>"
+                                                "<Script code=\"x := 1\"/></Sequence></BehaviorTree></root>");
+  const auto none = runHarness("tree '" + tree + "'");
+  INFO(none.output);
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.output, Contains(tree + ":1:") && Contains("(A, B)") && Contains("--main"));
+  const auto b = runHarness("tree '" + tree + "' --main B");
+  INFO(b.output);
+  CHECK(b.exit_code == 0);
+  CHECK_THAT(b.output, Contains("ok (main tree B, 3 nodes)"));
+  CHECK(runHarness("tree '" + tree + "' --main C").exit_code == 2);
+}
