@@ -51,6 +51,8 @@ class OrderedNode : public ControlNode {
  private:
   Status tick() final;
   void halt() final;
+  template <bool kAsync>
+  Status run();
   Status stop_on_;
   bool keep_position_;
   bool async_;

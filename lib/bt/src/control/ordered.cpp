@@ -5,16 +5,21 @@ namespace bt {
 Status otherOutcome(Status stop_on) noexcept { return stop_on == Status::Failure ? Status::Success : Status::Failure; }
 
 // Sequence and SequenceWithMemory (stop_on_ = Failure) and Fallback (stop_on_ = Success), and their
-// Async variants.
+// Async variants. Two instantiations, so that the plain nodes' loop carries nothing of the async one.
 Status OrderedNode::tick() {
   if (status() == Status::Idle) {
     skipped_ = 0;
     setStatus(Status::Running);
   }
+  return async_ ? run<true>() : run<false>();
+}
+
+template <bool kAsync>
+Status OrderedNode::run() {
   const auto& kids = children();
   while (current_ < kids.size()) {
     Node& child = *kids[current_];
-    const bool started_now = async_ && child.status() == Status::Idle;
+    const bool started_now = kAsync && child.status() == Status::Idle;
     const Status s = child.executeTick();
     if (s == Status::Running) return s;
     if (s == stop_on_) {
@@ -27,10 +32,13 @@ Status OrderedNode::tick() {
       }
       return s;
     }
-    if (s == Status::Skipped) ++skipped_;
     ++current_;
-    // Yield between children, so that a reactive parent sees the tree between two synchronous steps.
-    if (started_now && s != Status::Skipped && current_ < kids.size()) return Status::Running;
+    if (s == Status::Skipped) {
+      ++skipped_;
+    } else if (kAsync && started_now && current_ < kids.size()) {
+      // Yield between children, so that a reactive parent sees the tree between two synchronous steps.
+      return Status::Running;
+    }
   }
   const bool all_skipped = skipped_ == kids.size();
   resetChildren();
