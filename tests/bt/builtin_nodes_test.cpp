@@ -354,3 +354,28 @@ TEST_CASE("SequenceStar is SequenceWithMemory, with a one-line deprecation warni
   CHECK(tree.tickOnce() == S);
   CHECK(fx.script.count("start:a") == 1);  // memory: a is not redone after b failed
 }
+
+TEST_CASE("Data errors found by a tick are InputErrors at the node's line") {
+  Fixture fx;
+  const struct {
+    std::string body;
+    const char* message;
+  } cases[] = {
+      {"<Sequence>\n<Switch2 variable=\"{nokey}\" case_1=\"1\" case_2=\"2\"><Act/><Act/><Act/></Switch2></Sequence>",
+       "no blackboard entry 'nokey'"},
+      {"<Sequence>\n<SetBlackboard value=\"{nokey}\" output_key=\"out\"/></Sequence>", "no blackboard entry 'nokey' to copy"},
+      {"<Sequence>\n<LoopInt queue=\"{q}\" value=\"{v}\"><Act/></LoopInt></Sequence>", "reads blackboard entry 'q' before"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.body);
+    bt::Tree tree = fx.make(c.body);
+    try {
+      tree.tickOnce();
+      FAIL("no error");
+    } catch (const common::InputError& e) {
+      CHECK(e.where().file == "t.xml");
+      CHECK(e.where().line == 2);
+      CHECK_THAT(e.what(), Contains(c.message));
+    }
+  }
+}

@@ -105,7 +105,7 @@ TEST_CASE("Enums registered by name are numbers in scripts") {
   }
 }
 
-TEST_CASE("Script errors at run time are LogicErrors naming the script") {
+TEST_CASE("Script errors at run time are InputErrors naming the script (and, in a tree, its file and line)") {
   bt::Blackboard bb;
   bb.set("v", Eigen::Vector3d(1, 2, 3));
   CHECK_THROWS_WITH(run("'a' + 1", bb), Contains("'+' needs numbers, not the text 'a'"));
@@ -113,7 +113,7 @@ TEST_CASE("Script errors at run time are LogicErrors naming the script") {
   CHECK_THROWS_WITH(run("missing + 1", bb), Contains("no blackboard entry 'missing'"));
   CHECK_THROWS_WITH(run("'abc' ? 1 : 2", bb), Contains("not a condition"));
   CHECK_THROWS_WITH(run("1.5 & 1", bb), Contains("'&' needs integers"));
-  CHECK_THROWS_AS(run("'x' < 2", bb), bt::LogicError);
+  CHECK_THROWS_AS(run("'x' < 2", bb), common::InputError);
   try {
     run("w := v", bb);
     FAIL("no error");
@@ -194,6 +194,21 @@ TEST_CASE("A script's syntax error in XML names file, line and column") {
               "<Script code=\"n += 'x'\"/></Sequence>\n</BehaviorTree></root>");
   CHECK(e.where().line == 2);
   CHECK_THAT(e.what(), Contains("key 'n' holds int, not a string"));
+}
+
+TEST_CASE("A script's run-time error in a tree names the node's file and line") {
+  Fixture fx;
+  bt::Tree tree = fx.factory.createTreeFromText(
+      "<root BTCPP_format=\"4\">\n<BehaviorTree><Sequence>\n<Script code=\"y := 1\"/>\n"
+      "<AlwaysSuccess _skipIf=\"y &gt; missing\"/></Sequence></BehaviorTree></root>", "r.xml");
+  try {
+    tree.tickOnce();
+    FAIL("no error");
+  } catch (const common::InputError& e) {
+    CHECK(e.where().file == "r.xml");
+    CHECK(e.where().line == 4);
+    CHECK_THAT(e.what(), Contains("_skipIf: script 'y > missing': no blackboard entry 'missing'"));
+  }
 }
 
 TEST_CASE("_failureIf, _successIf and _skipIf decide instead of a starting node") {

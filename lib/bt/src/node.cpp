@@ -1,6 +1,7 @@
 #include "bt/node.hpp"
 
 #include "bt/script.hpp"
+#include "common/input_error.hpp"
 
 namespace bt {
 
@@ -135,8 +136,11 @@ const Entry& Node::inputEntry(std::string_view port, const std::type_info& type)
 
 void Node::unwrittenPort(const char* port) const {
   const PortBinding* b = findPort(port);
-  throw LogicError(path() + ": port '" + port + "' reads blackboard entry '" + (b ? b->key : "") +
-                   "' before it was written");
+  badInput("port '" + std::string(port) + "' reads blackboard entry '" + (b ? b->key : "") + "' before it was written");
+}
+
+void Node::badInput(const std::string& message) const {
+  throw common::InputError({config_.source, config_.xml_line, 0, ""}, path() + ": " + message);
 }
 
 Entry& Node::outputEntry(std::string_view port, const std::type_info& type) {

@@ -41,6 +41,7 @@ Tree TreeBuilder::build(const std::string& xml, const std::string& main_tree) {
 
   // After every port has created its entries, so that a script's `:=` types only the keys no port declares.
   for (const PendingScript& p : scripts_) {
+    p.program->setOrigin(p.node->config_.source, p.element->GetLineNum(), p.attribute);
     try {
       p.program->bind(*p.node->config_.blackboard, factory_.scriptingEnums());
     } catch (const script::SyntaxError& e) {

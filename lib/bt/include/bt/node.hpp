@@ -138,12 +138,16 @@ class Node {
   const TypedEntry<T>& inputStorage(std::string_view port) const {
     return static_cast<const TypedEntry<T>&>(*binding(port, typeid(T)).entry);
   }
-  /// The value behind inputStorage(), with getInput's checks for unwritten entries.
+  /// The value behind inputStorage(). An unwritten entry is an InputError (built-in nodes read only what
+  /// the XML names), where getInput's is a LogicError.
   template <class T>
   const T& read(const TypedEntry<T>& storage, const char* port) const {
     if (!storage.written()) unwrittenPort(port);
     return storage.value;
   }
+  /// A tick found the tree file's data wrong (a Switch's key missing, a copy between types):
+  /// common::InputError at this node's file and line.
+  [[noreturn]] void badInput(const std::string& message) const;
   void haltChild(std::size_t index) { children_[index]->haltNode(); }
   void haltChildren(std::size_t first = 0);
   void resetChildren() { haltChildren(0); }

@@ -54,8 +54,11 @@ class Program {
   /// (at the key) for a key whose entry cannot hold what is assigned, or `=` to an enum name.
   void bind(Blackboard& bb, const EnumTable& enums);
 
-  /// Runs every statement; the value of the last one. Throws LogicError for a type error or a key that
-  /// is missing or unwritten when read.
+  /// Where the script is written (the file and line of its node, and the attribute), for run-time errors.
+  void setOrigin(std::string file, int line, std::string attribute);
+
+  /// Runs every statement; the value of the last one. A type error or a key that is missing or unwritten
+  /// when read is a mistake in the tree file: common::InputError at the origin.
   Value evaluate();
   /// evaluate() as a condition: Bool, a number (non-zero), or the text "true"/"false".
   bool evaluateBool();
@@ -78,6 +81,8 @@ class Program {
 
   friend class Parser;
   std::string text_;
+  std::string file_, attribute_;
+  int line_ = 0;
   std::vector<Expr> exprs_;
   std::vector<Var> vars_;
   std::vector<int> statements_;

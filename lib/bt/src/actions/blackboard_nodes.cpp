@@ -56,13 +56,12 @@ void SetBlackboardNode::afterChildrenAttached() {
 Status SetBlackboardNode::onTick() {
   if (source_ == nullptr && !source_key_.empty()) {
     source_ = blackboard().find(source_key_);
-    if (source_ == nullptr) throw LogicError(path() + ": no blackboard entry '" + source_key_ + "' to copy");
+    if (source_ == nullptr) badInput("no blackboard entry '" + source_key_ + "' to copy");
   }
   if (target_ == nullptr) target_ = &blackboard().getOrCreate(key_, [this] { auto e = source_->clone(); e->markUnwritten(); return e; });
   const Entry& from = literal_ ? *literal_ : *source_;
-  if (!from.written()) throw LogicError(path() + ": blackboard entry '" + source_key_ + "' is read before it was written");
-  if (!target_->assign(from))
-    throw LogicError(path() + ": '" + key_ + "' holds " + target_->typeName() + ", the value is " + from.typeName());
+  if (!from.written()) badInput("blackboard entry '" + source_key_ + "' is read before it was written");
+  if (!target_->assign(from)) badInput("'" + key_ + "' holds " + target_->typeName() + ", the value is " + from.typeName());
   return Status::Success;
 }
 

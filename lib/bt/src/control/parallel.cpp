@@ -48,7 +48,7 @@ Status ParallelNode::tick() {
   const int need_success = resolveThreshold(read(*success_count_, "success_count"), n);
   const int need_failure = resolveThreshold(read(*failure_count_, "failure_count"), n);
   if (need_success > static_cast<int>(n) || need_failure > static_cast<int>(n))
-    throw LogicError(path() + ": thresholds exceed the number of children");
+    badInput("success_count or failure_count exceeds the number of children");
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (done_[i] == Status::Idle) {

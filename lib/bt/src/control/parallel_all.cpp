@@ -27,7 +27,7 @@ void ParallelAllNode::afterChildrenAttached() {
 Status ParallelAllNode::tick() {
   const auto& kids = children();
   const int threshold = ParallelNode::resolveThreshold(read(*max_failures_, "max_failures"), kids.size());
-  if (threshold > static_cast<int>(kids.size())) throw LogicError(path() + ": max_failures exceeds the children");
+  if (threshold > static_cast<int>(kids.size())) badInput("max_failures exceeds the number of children");
   if (status() == Status::Idle) setStatus(Status::Running);
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < kids.size(); ++i) {

@@ -67,7 +67,7 @@ bool SwitchNode::matches(const TextOrEntry& c) const {
     return t.entry == nullptr ? &t.text : t.entry->asString();
   };
   if (variable_.entry != nullptr && !variable_.entry->written())
-    throw LogicError(path() + ": Switch reads blackboard entry '" + variable_.key + "' before it was written");
+    badInput("Switch reads blackboard entry '" + variable_.key + "' before it was written");
   double a = 0.0, b = 0.0;
   if (numberOf(variable_, a) && numberOf(c, b)) return a == b;
   const std::string* x = textOf(variable_);
@@ -80,7 +80,7 @@ Status SwitchNode::tick() {
   const auto late = [&](TextOrEntry& t) {
     if (t.key.empty() || t.entry != nullptr) return;
     t.entry = blackboard().find(t.key);
-    if (t.entry == nullptr) throw LogicError(path() + ": no blackboard entry '" + t.key + "'");
+    if (t.entry == nullptr) badInput("no blackboard entry '" + t.key + "'");
   };
   late(variable_);
   for (TextOrEntry& c : case_) late(c);

@@ -5,6 +5,7 @@
 
 #include "ast.hpp"
 #include "bt/status.hpp"
+#include "common/input_error.hpp"
 
 namespace bt::script {
 namespace {
@@ -144,7 +145,16 @@ void Program::bind(Blackboard& bb, const EnumTable& enums) {
   }
 }
 
-void Program::fail(const std::string& message) const { throw LogicError("script '" + text_ + "': " + message); }
+void Program::setOrigin(std::string file, int line, std::string attribute) {
+  file_ = std::move(file);
+  line_ = line;
+  attribute_ = std::move(attribute);
+}
+
+void Program::fail(const std::string& message) const {
+  throw common::InputError({file_, line_, 0, ""},
+                           (attribute_.empty() ? "" : attribute_ + ": ") + "script '" + text_ + "': " + message);
+}
 
 Entry& Program::entry(Var& v) {
   if (v.entry == nullptr && bb_ != nullptr) v.entry = bb_->find(v.key);  // once: then the address is kept
