@@ -1,5 +1,8 @@
 #include "bt/node.hpp"
 
+#include "bt/script.hpp"
+#include "common/input_error.hpp"
+
 namespace bt {
 
 void TreeContext::flushPreemptions() {
@@ -9,29 +12,92 @@ void TreeContext::flushPreemptions() {
 }
 
 Node::Node(std::string name, NodeConfig config, NodeCategory category)
-    : name_(std::move(name)), config_(std::move(config)), category_(category) {}
+    : category_(category), name_(std::move(name)), config_(std::move(config)) {}
 
 Node::~Node() = default;
 
-Status Node::executeTick() {
+inline Status Node::record(Status result) {
   ++counts_.ticks;
-  const Status result = tick();
-  switch (result) {
-    case Status::Success: ++counts_.successes; break;
-    case Status::Failure: ++counts_.failures; break;
-    case Status::Running:
-      if (category_ == NodeCategory::Condition)
-        throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
-      break;
-    case Status::Idle: throw LogicError(path() + ": tick() returned IDLE");
+  // Success and Failure first, without a jump table: they are what nearly every tick returns.
+  if (result == Status::Success) {
+    ++counts_.successes;
+  } else if (result == Status::Failure) {
+    ++counts_.failures;
+  } else if (result != Status::Running || category_ == NodeCategory::Condition) {
+    return recordUnusual(result);
   }
   setStatus(result);
   return result;
 }
 
+Status Node::recordUnusual(Status result) {
+  switch (result) {
+    case Status::Running:
+      throw LogicError(path() + ": a Condition returned RUNNING (conditions return SUCCESS or FAILURE)");
+    case Status::Skipped:
+      // Idle again (a control node set itself Running before finding every child skipped): the parent
+      // treats the node as absent.
+      setStatus(Status::Idle);
+      return result;
+    default: throw LogicError(path() + ": tick() returned IDLE");
+  }
+}
+
+Status Node::executeTick() {
+  // Most nodes have no scripts: one predictable branch, and record() inlined here.
+  if (__builtin_expect(scripts_ != nullptr, 0)) return executeScriptedTick();
+  return record(tick());
+}
+
+// BehaviorTree.CPP v4: _failureIf, _successIf and _skipIf are checked only when the node starts (Idle), and
+// decide instead of tick(); _while also while it runs, and halts it when false. Post-conditions run when
+// the node finishes.
+__attribute__((noinline)) Status Node::executeScriptedTick() {
+  Status result = Status::Idle;
+  for (int i = 0; i < NodeScripts::kPreCount && result == Status::Idle; ++i) {
+    script::Program* pre = scripts_->pre[i].get();
+    if (pre == nullptr) continue;
+    if (status_ == Status::Idle) {
+      const bool holds = pre->evaluateBool();
+      if (i == NodeScripts::While) {
+        if (!holds) result = Status::Skipped;
+      } else if (holds) {
+        result = i == NodeScripts::FailureIf ? Status::Failure : i == NodeScripts::SuccessIf ? Status::Success
+                                                                                             : Status::Skipped;
+      }
+    } else if (status_ == Status::Running && i == NodeScripts::While && !pre->evaluateBool()) {
+      haltNode();
+      result = Status::Skipped;
+    }
+  }
+  if (result == Status::Idle) result = tick();
+  if (isCompleted(result)) {
+    if (script::Program* p = scripts_->post[result == Status::Success ? NodeScripts::OnSuccess : NodeScripts::OnFailure].get())
+      p->evaluate();
+    if (script::Program* p = scripts_->post[NodeScripts::Always].get()) p->evaluate();
+  }
+  return record(result);
+}
+
+
 void Node::haltNode() {
-  if (status_ == Status::Running) halt();
+  if (status_ == Status::Running) {
+    halt();
+    if (scripts_ != nullptr)
+      if (script::Program* p = scripts_->post[NodeScripts::OnHalted].get()) p->evaluate();
+  }
   setStatus(Status::Idle);
+}
+
+const std::map<std::string, int, std::less<>>& Node::enums() const {
+  static const std::map<std::string, int, std::less<>> kNone;
+  return config_.enums != nullptr ? *config_.enums : kNone;
+}
+
+script::Program& Node::scriptPort(std::string_view port) const {
+  const PortBinding* b = findPort(port);
+  if (b == nullptr || b->program == nullptr) throw LogicError(path() + ": no script port '" + std::string(port) + "'");
+  return *b->program;
 }
 
 void Node::haltChildren(std::size_t first) {
@@ -70,8 +136,11 @@ const Entry& Node::inputEntry(std::string_view port, const std::type_info& type)
 
 void Node::unwrittenPort(const char* port) const {
   const PortBinding* b = findPort(port);
-  throw LogicError(path() + ": port '" + port + "' reads blackboard entry '" + (b ? b->key : "") +
-                   "' before it was written");
+  badInput("port '" + std::string(port) + "' reads blackboard entry '" + (b ? b->key : "") + "' before it was written");
+}
+
+void Node::badInput(const std::string& message) const {
+  throw common::InputError({config_.source, config_.xml_line, 0, ""}, path() + ": " + message);
 }
 
 Entry& Node::outputEntry(std::string_view port, const std::type_info& type) {

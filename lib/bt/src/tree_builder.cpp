@@ -1,68 +1,13 @@
 #include "tree_builder.hpp"
 
-#include <tinyxml2.h>
-
 #include <algorithm>
-#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "tree_builder_util.hpp"
 
 namespace bt {
-namespace {
-
-using tinyxml2::XMLAttribute;
-using tinyxml2::XMLElement;
-
-bool isExplicitTag(const char* tag) {
-  return std::strcmp(tag, "Action") == 0 || std::strcmp(tag, "Condition") == 0 || std::strcmp(tag, "Control") == 0 ||
-         std::strcmp(tag, "Decorator") == 0;
-}
-
-/// The registration ID of an element: <Sequence> or <Action ID="Insert">.
-const char* elementId(const XMLElement& el) {
-  if (isExplicitTag(el.Name())) return el.Attribute("ID");
-  return el.Name();
-}
-
-int childElementCount(const XMLElement& el) {
-  int n = 0;
-  for (const XMLElement* c = el.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) ++n;
-  return n;
-}
-
-/// "{key}" -> key ("{=}" -> the port's own name); anything else is a literal.
-bool blackboardKey(const std::string& text, const std::string& port, std::string& key) {
-  if (text.size() < 2 || text.front() != '{' || text.back() != '}') return false;
-  key = text.substr(1, text.size() - 2);
-  if (key == "=") key = port;
-  return true;
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string portList(const PortsList& ports) {
-  if (ports.empty()) return "none";
-  std::string out;
-  for (const PortInfo& p : ports) out += (out.empty() ? "" : ", ") + p.name;
-  return out;
-}
-
-bool ignoredAttribute(const char* name) {
-  return std::strcmp(name, "name") == 0 || std::strcmp(name, "_description") == 0;
-}
-
-}  // namespace
+using namespace builder;
 
 std::string displayName(const XMLElement& el) {
   if (const char* n = el.Attribute("name"); n != nullptr && *n != '\0') return n;
@@ -72,47 +17,21 @@ std::string displayName(const XMLElement& el) {
   return el.Name();
 }
 
+TreeBuilder::TreeBuilder(const Factory& factory, std::string source) : factory_(factory), source_(std::move(source)) {}
+TreeBuilder::~TreeBuilder() = default;
+
 common::InputError TreeBuilder::error(const XMLElement* at, const std::string& message) const {
-  return common::InputError({source_, at != nullptr ? at->GetLineNum() : 0, 0, ""}, message);
+  std::string file = source_;
+  if (at != nullptr)
+    if (const auto it = doc_source_.find(at->GetDocument()); it != doc_source_.end()) file = it->second;
+  return common::InputError({file, at != nullptr ? at->GetLineNum() : 0, 0, ""}, message);
 }
 
-Tree TreeBuilder::build(const std::string& xml) {
-  // Names and attributes end up in traces and logs (JSON): they must be text. tinyxml2 does not check.
-  if (const std::size_t bad = common::invalidUtf8At(xml); bad != std::string::npos) {
-    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
-    throw common::InputError({source_, line, 0, ""}, "not valid UTF-8 text");
-  }
-  tinyxml2::XMLDocument doc;
-  if (const tinyxml2::XMLError status = doc.Parse(xml.c_str(), xml.size()); status != tinyxml2::XML_SUCCESS) {
-    if (status == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
-      throw common::InputError({source_, doc.ErrorLineNum(), 0, ""},
-                               "elements nest more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
-                                   " deep, the XML parser's limit: move deep branches into their own <BehaviorTree> "
-                                   "and use them through <SubTree>");
-    throw common::InputError({source_, doc.ErrorLineNum(), 0, ""}, std::string("malformed XML: ") + doc.ErrorStr());
-  }
-  const XMLElement* root = doc.RootElement();
-  if (root == nullptr || std::strcmp(root->Name(), "root") != 0)
-    throw error(root, "the top element must be <root BTCPP_format=\"4\">");
-  for (const XMLAttribute* a = root->FirstAttribute(); a != nullptr; a = a->Next()) {
-    if (std::strcmp(a->Name(), "BTCPP_format") == 0) {
-      if (std::strcmp(a->Value(), "4") != 0)
-        throw error(root, std::string("BTCPP_format=\"") + a->Value() + "\": only version 4 is supported");
-    } else if (std::strcmp(a->Name(), "main_tree_to_execute") != 0) {
-      throw error(root, std::string("unknown attribute '") + a->Name() + "' of <root>");
-    }
-  }
-  collectTrees(*root);
-  std::string main_id;
-  if (const char* m = root->Attribute("main_tree_to_execute")) {
-    main_id = m;
-    if (trees_.count(main_id) == 0) throw error(root, "main_tree_to_execute='" + main_id + "' names no <BehaviorTree>");
-  } else if (trees_.size() == 1) {
-    main_id = trees_.begin()->first;
-  } else {
-    throw error(root, trees_.empty() ? "no <BehaviorTree> in the file"
-                                     : "several <BehaviorTree> and no main_tree_to_execute to choose one");
-  }
+Tree TreeBuilder::build(const std::string& xml, const std::string& main_tree) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(source_, ec)) including_.push_back(std::filesystem::weakly_canonical(source_, ec).string());
+  const XMLElement& root = load(xml, source_, 0);
+  const std::string main_id = chooseMainTree(root, main_tree);
 
   tree_.blackboards_.push_back(std::make_unique<Blackboard>());
   tree_.main_tree_id_ = main_id;
@@ -120,33 +39,27 @@ Tree TreeBuilder::build(const std::string& xml) {
   const XMLElement& top = treeRootElement(*trees_.at(main_id));
   buildNode(top, *tree_.blackboards_.front(), main_id + "/" + displayName(top));
 
+  // After every port has created its entries, so that a script's `:=` types only the keys no port declares.
+  for (const PendingScript& p : scripts_) {
+    p.program->setOrigin(p.node->config_.source, p.element->GetLineNum(), p.attribute);
+    try {
+      p.program->bind(*p.node->config_.blackboard, factory_.scriptingEnums());
+    } catch (const script::SyntaxError& e) {
+      throw scriptError(*p.element, p.attribute, e);
+    }
+  }
   for (Node* node : tree_.nodes_) {
     node->afterChildrenAttached();
     if (const std::string problem = node->validate(); !problem.empty())
-      throw common::InputError({source_, node->xmlLine(), 0, ""}, node->registrationId() + ": " + problem);
+      throw common::InputError({node->config_.source, node->xmlLine(), 0, ""}, node->registrationId() + ": " + problem);
   }
   tree_.context_->preempted.reserve(tree_.nodes_.size());
   return std::move(tree_);
 }
 
-void TreeBuilder::collectTrees(const XMLElement& root) {
-  for (const XMLElement* el = root.FirstChildElement(); el != nullptr; el = el->NextSiblingElement()) {
-    const std::string tag = el->Name();
-    if (tag == "TreeNodesModel") continue;  // Groot2's node palette: informative only
-    if (tag == "include") throw error(el, "<include> is not supported: put every tree in one file");
-    if (tag != "BehaviorTree") throw error(el, "unexpected <" + tag + "> under <root> (expected <BehaviorTree>)");
-    const char* id = el->Attribute("ID");
-    if (id == nullptr || *id == '\0') throw error(el, "<BehaviorTree> without an ID attribute");
-    for (const XMLAttribute* a = el->FirstAttribute(); a != nullptr; a = a->Next())
-      if (std::strcmp(a->Name(), "ID") != 0 && !ignoredAttribute(a->Name()))
-        throw error(el, std::string("unknown attribute '") + a->Name() + "' of <BehaviorTree>");
-    if (!trees_.emplace(id, el).second) throw error(el, std::string("a second <BehaviorTree ID=\"") + id + "\">");
-  }
-}
-
 const XMLElement& TreeBuilder::treeRootElement(const XMLElement& behavior_tree) const {
   if (childElementCount(behavior_tree) != 1)
-    throw error(&behavior_tree, std::string("<BehaviorTree ID=\"") + behavior_tree.Attribute("ID") +
+    throw error(&behavior_tree, std::string("<BehaviorTree ID=\"") + (behavior_tree.Attribute("ID") != nullptr ? behavior_tree.Attribute("ID") : kLoneTreeId) +
                                     "\"> must have exactly one root node, found " +
                                     std::to_string(childElementCount(behavior_tree)));
   return *behavior_tree.FirstChildElement();
@@ -165,8 +78,10 @@ NodeConfig TreeBuilder::baseConfig(const XMLElement& el, const std::string& id, 
   config.path = path;
   config.uid = static_cast<int>(tree_.nodes_.size());
   config.xml_line = el.GetLineNum();
+  config.source = error(&el, "").where().file;
   config.blackboard = &bb;
   config.context = tree_.context_.get();
+  config.enums = &factory_.scriptingEnums();
   return config;
 }
 
@@ -202,9 +117,13 @@ Node& TreeBuilder::buildNode(const XMLElement& el, Blackboard& bb, const std::st
     default:
       if (kids != 0) throw error(&el, "leaf node '" + id + "' (" + toString(manifest->category) + ") cannot have children");
   }
+  if (!manifest->deprecated_use.empty())
+    factory_.warn(error(&el, "").where().file + ":" + std::to_string(el.GetLineNum()) + ": warning: '" + id +
+                  "' is deprecated, use '" + manifest->deprecated_use + "'");
   NodeConfig config = baseConfig(el, id, path, bb);
   config.ports = bindPorts(el, *manifest, bb);
   Node& node = adopt(manifest->builder(displayName(el), config));
+  attachScripts(el, node);
   buildChildren(el, node, bb);
   return node;
 }
@@ -250,6 +169,7 @@ Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, con
       if (on) child_bb.autoremap(parent_bb);
       continue;
     }
+    if (scriptAttribute(key.c_str()) || groot2Metadata(key.c_str())) continue;
     if (!key.empty() && key.front() == '_') throw error(&el, "SubTree attribute '" + key + "' is not supported");
     std::string parent_key;
     if (blackboardKey(value, key, parent_key)) child_bb.remap(key, parent_bb, parent_key);
@@ -257,6 +177,7 @@ Node& TreeBuilder::buildSubTree(const XMLElement& el, Blackboard& parent_bb, con
   }
 
   Node& node = adopt(std::make_unique<SubTreeNode>(displayName(el), baseConfig(el, "SubTree", path, parent_bb), id));
+  attachScripts(el, node);
   expanding_.push_back(id);
   const XMLElement& top = treeRootElement(*found->second);
   Node& child = buildNode(top, child_bb, path + "/" + displayName(top));
@@ -270,8 +191,10 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
   for (const XMLAttribute* a = el.FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string name = a->Name();
     if (ignoredAttribute(a->Name()) || (name == "ID" && isExplicitTag(el.Name()))) continue;
-    if (!name.empty() && name.front() == '_')
-      throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported (no scripting pre/post conditions)");
+    if (!name.empty() && name.front() == '_') {
+      if (scriptAttribute(name.c_str()) || groot2Metadata(name.c_str())) continue;
+      throw error(&el, "attribute '" + name + "' of '" + id + "' is not supported");
+    }
     const bool declared = std::any_of(manifest.ports.begin(), manifest.ports.end(),
                                       [&](const PortInfo& p) { return p.name == name; });
     if (!declared) throw error(&el, "'" + id + "' has no port '" + name + "' (declared: " + portList(manifest.ports) + ")");
@@ -296,7 +219,11 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
       throw error(&el, "'" + id + "' needs port '" + port.name + "' (" + port.type_name + ")");
     }
     const std::string where = "port '" + port.name + "' of '" + id + "'";
-    if (blackboardKey(text, port.name, b.key)) {
+    if (port.raw_text) {
+      b.literal = std::make_shared<TypedEntry<std::string>>(text);
+      b.entry = b.literal.get();
+      if (port.script) b.program = parseScript(el, port.name, text);
+    } else if (blackboardKey(text, port.name, b.key)) {
       if (b.key.empty()) throw error(&el, where + ": empty blackboard key '{}'");
       Entry* entry = nullptr;
       try {
@@ -314,7 +241,10 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XMLElement& el, const Node
       if (!port.literal_allowed)
         throw error(&el, where + " has type " + port.type_name + ", which has no literal form: use a {key}");
       b.literal = port.make_entry();
-      if (!b.literal->assignFromText(text)) throw error(&el, where + ": '" + text + "' is not a " + port.type_name);
+      const auto named = factory_.scriptingEnums().find(std::string(trimmed(text)));
+      const bool by_name = named != factory_.scriptingEnums().end() && b.literal->fromNumber(named->second);
+      if (!by_name && !b.literal->assignFromText(text))
+        throw error(&el, where + ": '" + text + "' is not a " + port.type_name);
       b.entry = b.literal.get();
     }
     out.push_back(std::move(b));

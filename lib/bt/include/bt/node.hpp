@@ -2,6 +2,7 @@
 // The base of every node. A Node is live state (status, counts, bound ports) built by the Factory
 // from a static description (its registered type and XML element); it is owned by its bt::Tree.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -17,6 +18,10 @@ enum class NodeCategory { Action, Condition, Control, Decorator, SubTree };
 const char* toString(NodeCategory category) noexcept;
 
 class Node;
+struct NodeScripts;
+namespace script {
+class Program;
+}
 
 /// Sees every status change of every node of a tree (also resets to Idle and halts).
 class TreeObserver {
@@ -46,6 +51,7 @@ struct PortBinding {
   Entry* entry = nullptr;          ///< blackboard entry or `literal`
   std::shared_ptr<Entry> literal;  ///< owns the value of a literal port
   std::string key;                 ///< blackboard key; empty for a literal
+  std::shared_ptr<script::Program> program;  ///< a script port (Script's code): parsed at creation
 };
 
 /// What a node gets from the Factory at construction (constructor signature: (name, config)).
@@ -54,8 +60,10 @@ struct NodeConfig {
   std::string path;  ///< unique within the tree, e.g. "MainTree/Sequence/Insert"
   int uid = 0;       ///< index in Tree::nodes() (depth-first order)
   int xml_line = 0;
+  std::string source;  ///< the file the node's element is in (an <include>d one, perhaps)
   Blackboard* blackboard = nullptr;
   TreeContext* context = nullptr;
+  const std::map<std::string, int, std::less<>>* enums = nullptr;  ///< the factory's scripting enums
   std::vector<PortBinding> ports;
 };
 
@@ -110,6 +118,11 @@ class Node {
   /// The binding of `port`, or nullptr.
   const PortBinding* findPort(std::string_view port) const noexcept;
 
+  /// The parsed script of a script port (see ScriptPort), bound to this node's blackboard.
+  script::Program& scriptPort(std::string_view port) const;
+  /// The pre/post-condition scripts (`_skipIf`, ...), or nullptr: most nodes have none.
+  const NodeScripts* scripts() const noexcept { return scripts_.get(); }
+
   /// Checked after the children are attached; returns an error message, empty if fine.
   virtual std::string validate() const { return {}; }
 
@@ -125,33 +138,44 @@ class Node {
   const TypedEntry<T>& inputStorage(std::string_view port) const {
     return static_cast<const TypedEntry<T>&>(*binding(port, typeid(T)).entry);
   }
-  /// The value behind inputStorage(), with getInput's checks for unwritten entries.
+  /// The value behind inputStorage(). An unwritten entry is an InputError (built-in nodes read only what
+  /// the XML names), where getInput's is a LogicError.
   template <class T>
   const T& read(const TypedEntry<T>& storage, const char* port) const {
     if (!storage.written()) unwrittenPort(port);
     return storage.value;
   }
+  /// A tick found the tree file's data wrong (a Switch's key missing, a copy between types):
+  /// common::InputError at this node's file and line.
+  [[noreturn]] void badInput(const std::string& message) const;
   void haltChild(std::size_t index) { children_[index]->haltNode(); }
   void haltChildren(std::size_t first = 0);
   void resetChildren() { haltChildren(0); }
   TreeContext& context() const noexcept { return *config_.context; }
+  /// Names registered with Factory::registerScriptingEnum.
+  const std::map<std::string, int, std::less<>>& enums() const;
 
  private:
   friend class TreeBuilder;
   /// Called once by the builder after the children are attached: size per-child state here, so
   /// that ticks never allocate.
   virtual void afterChildrenAttached() {}
+  Status record(Status result);
+  Status recordUnusual(Status result);
+  Status executeScriptedTick();
   const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
   Entry& outputEntry(std::string_view port, const std::type_info& type);
   const PortBinding& binding(std::string_view port, const std::type_info& type) const;
   [[noreturn]] void unwrittenPort(const char* port) const;
 
+  // What a tick touches first, together at the front of the object.
+  Status status_ = Status::Idle;
+  NodeCategory category_;
+  NodeCounts counts_;
+  std::unique_ptr<NodeScripts> scripts_;
+  std::vector<Node*> children_;  // owned by the Tree
   std::string name_;
   NodeConfig config_;
-  NodeCategory category_;
-  Status status_ = Status::Idle;
-  NodeCounts counts_;
-  std::vector<Node*> children_;  // owned by the Tree
 };
 
 }  // namespace bt
