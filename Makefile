@@ -4,7 +4,7 @@ MAKEFLAGS += --no-print-directory
 JOBS  ?= $(shell nproc)
 BUILD ?= build/release
 WERROR ?= $(if $(CI),ON,OFF)
-EXPERIMENT ?= experiments/peg_ring.json
+EXPERIMENT ?= experiments/peg_ring_paper.json
 RUN_OUT ?= out/peg_ring
 
 .PHONY: deps configure build run test bench sanitize fuzz format clean

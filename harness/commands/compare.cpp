@@ -9,10 +9,16 @@ namespace harness {
 void addCompareCommand(CLI::App& app) {
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto* cmd = app.add_subcommand("compare", "Compare result directories side by side, with 95% intervals");
-  cmd->add_option("RESULT_DIR", *dirs, "Two or more result directories of one task; the first is the reference")
+  cmd->add_option("RESULT_DIR", *dirs, "Two or more result directories of one task (one with --against); the first is the reference")
       ->required()
-      ->expected(2, -1);
-  cmd->callback([dirs] {
+      ->expected(1, -1);
+  auto against = std::make_shared<std::string>();
+  cmd->add_option("--against", *against,
+                  "Compare every group of every directory with this group of the first directory (instead of "
+                  "matching groups by name)");
+  cmd->callback([dirs, against] {
+    if (dirs->size() < 2 && against->empty())
+      throw common::InputError({"compare", 0, 0, ""}, "two or more result directories, or one with --against GROUP");
     std::vector<common::Json> summaries;
     const tasks::Task* task = nullptr;
     for (const auto& d : *dirs) {
@@ -25,7 +31,20 @@ void addCompareCommand(CLI::App& app) {
     }
     for (std::size_t i = 0; i < dirs->size(); ++i)  // each summary alone first, so the error names the bad one
       renderingSummary((*dirs)[i] + "/summary.json", [&] { return task->compare({(*dirs)[i]}, {summaries[i]}); });
-    std::cout << task->compare(*dirs, summaries);
+    std::vector<std::string> labels = *dirs;
+    if (!against->empty()) {
+      // A reference holding only that group: every column then matches it (no other name matches).
+      common::Json reference = summaries.front();
+      common::Json groups = common::Json::array();
+      for (const auto& g : reference.at("groups"))
+        if (g.at("name") == *against) groups.push_back(g);
+      if (groups.empty())
+        throw common::InputError({dirs->front(), 0, 0, ""}, "no group named '" + *against + "' (--against)");
+      reference["groups"] = groups;
+      summaries.insert(summaries.begin(), std::move(reference));
+      labels.insert(labels.begin(), dirs->front() + " [" + *against + "]");
+    }
+    std::cout << task->compare(labels, summaries);
   });
 }
 

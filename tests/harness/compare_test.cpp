@@ -27,3 +27,18 @@ TEST_CASE("harness compare needs two result directories") {
   CHECK(runHarness("compare '" + a + "'").exit_code == 2);
   CHECK(runHarness("compare '" + a + "' '" + tmp.path().string() + "/missing'").exit_code == 2);
 }
+
+TEST_CASE("harness compare --against compares every column with one group of the first directory") {
+  test_support::TempDir tmp;
+  const auto a = harness_test::writeResultDir(tmp, "a", 0);
+  const auto b = harness_test::writeResultDir(tmp, "b", 2);
+  // One directory: its own group against itself (zero), in the second: +2.
+  const auto self = runHarness("compare --against bls '" + a + "'");
+  REQUIRE(self.exit_code == 0);
+  CHECK_THAT(self.output, Contains("+0.00 ["));
+  const auto r = runHarness("compare --against bls '" + a + "' '" + b + "'");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Contains("+2.00 ["));
+  CHECK_THAT(r.output, Contains(a + " [bls]:bls"));
+  CHECK(runHarness("compare --against nope '" + a + "'").exit_code == 2);
+}

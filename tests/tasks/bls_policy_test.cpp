@@ -226,3 +226,33 @@ TEST_CASE("greville row updates on peg-ring shaped data keep the exact pseudo-in
   // Both branches: rank 7 -> 10 (3 new directions), kappa 2.0e3, Penrose residual 4.8e-11 (bound 9e-8).
   SECTION("tolerance 1e-3") { checkGrevilleAgainstBatch(1e-3, true); }
 }
+
+TEST_CASE("the search disk keeps the next point within search_radius_m of the start; off, it does not") {
+  tasks::PolicySpec spec;
+  spec.type = tasks::PolicyType::BlsFrozen;
+  spec.reversal_step_ratio = 1.0;
+  spec.search_radius_m = 0.001;
+  auto samples = calibration(8, 0.002);
+  for (auto& s : samples) s.correction_m *= 3.0;  // a model that overshoots by 3x
+  for (bool clip : {true, false}) {
+    INFO("search_disk_clip " << clip);
+    spec.search_disk_clip = clip;
+    BlsPolicy p(spec, 1);
+    p.calibrate(samples);
+    const Eigen::Vector2d start(0.003, 0.0);
+    p.beginInsertion(start);
+    const Eigen::Vector2d next = p.nextPoint({start, syntheticWrench(start)}, 1);
+    if (clip)
+      CHECK((next - start).norm() <= 0.001 + 1e-15);
+    else
+      CHECK((next - start).norm() > 0.002);
+    tasks::PolicySpec tspec = spec;
+    tspec.type = tasks::PolicyType::TorqueDirection;
+    tspec.torque_step_m = 0.004;
+    auto t = makePolicy(tspec, 1);
+    t->calibrate(samples);
+    t->beginInsertion(start);
+    const Eigen::Vector2d tnext = t->nextPoint({start, syntheticWrench(start)}, 1);
+    CHECK((tnext - start).norm() == Approx(clip ? 0.001 : 0.004));
+  }
+}

@@ -106,6 +106,41 @@ TEST_CASE("a sweep expands into the product of its axes in file order") {
   CHECK(tasks::expandSweep(tasks::loadExperimentSpec(writeExperiment(dir)).sweep).size() == 1);
 }
 
+TEST_CASE("a sweep value that is an object sets several keys in one group") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(
+      dir, R"(, "sweep": {"policy": [{"type": "bls", "inputs": "raw"}, {"type": "bls_rr", "inputs": "contact_polar", "search_disk_clip": false}, {"type": "oracle"}]})");
+  const auto source = tasks::loadExperimentSource(path);
+  const auto spec = tasks::parseExperimentSpec(source);
+  const auto points = tasks::expandSweep(spec.sweep);
+  REQUIRE(points.size() == 3);
+  CHECK(points[0].name == "policy.inputs=raw,policy.type=bls");
+  CHECK(points[1].name == "policy.inputs=contact_polar,policy.search_disk_clip=false,policy.type=bls_rr");
+  CHECK(points[2].name == "policy.type=oracle");
+  const auto p1 = tasks::specForPoint(source, points[1]);
+  CHECK(p1.policy.type == tasks::PolicyType::BlsRecursiveRidge);
+  CHECK(p1.policy.inputs == "contact_polar");
+  CHECK_FALSE(p1.policy.search_disk_clip);
+  const auto p2 = tasks::specForPoint(source, points[2]);
+  CHECK(p2.policy.inputs == "raw");  // the file's (default) value: the object sets only its own members
+  CHECK(p2.policy.search_disk_clip);
+}
+
+TEST_CASE("the sweep axis 'groups' takes objects of whole key paths") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(
+      dir, R"(, "sweep": {"groups": [{"policy.type": "bls_rr"}, {"policy.type": "random", "trials.insertions": 9}]})");
+  const auto source = tasks::loadExperimentSource(path);
+  const auto points = tasks::expandSweep(tasks::parseExperimentSpec(source).sweep);
+  REQUIRE(points.size() == 2);
+  CHECK(points[0].name == "policy.type=bls_rr");
+  CHECK(points[1].name == "policy.type=random,trials.insertions=9");
+  const auto p1 = tasks::specForPoint(source, points[1]);
+  CHECK(p1.policy.type == tasks::PolicyType::Random);
+  CHECK(p1.trials.insertions == 9);
+  CHECK(tasks::specForPoint(source, points[0]).trials.insertions == 4);
+}
+
 TEST_CASE("seed ranges are inclusive and reject nonsense") {
   CHECK(tasks::parseSeedRange("3..5") == std::vector<std::uint64_t>{3, 4, 5});
   CHECK(tasks::parseSeedRange("7") == std::vector<std::uint64_t>{7});

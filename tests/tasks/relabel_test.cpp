@@ -60,3 +60,18 @@ TEST_CASE("relabelled samples keep each failed attempt's own wrench") {
     CHECK((s[i].correction_m - (attempts[3].point_m - attempts[i].point_m)).norm() < 1e-15);
   }
 }
+
+TEST_CASE("an attempt the cell saw disturbed is not learned; its point still counts in the later labels") {
+  std::vector<tasks::peg_ring::AttemptObservation> attempts(4);
+  for (int i = 0; i < 4; ++i) {
+    attempts[i].point_m = Eigen::Vector2d(0.001 * i, 0.003 * i * i);
+    attempts[i].wrench.setConstant(i + 1.0);
+  }
+  attempts[1].disturbed = true;
+  const auto s = relabelAttempts(attempts);
+  REQUIRE(s.size() == 2);
+  CHECK(s[0].wrench(0) == 1.0);
+  CHECK(s[1].wrench(0) == 3.0);
+  CHECK((s[0].correction_m - (attempts[3].point_m - attempts[0].point_m)).norm() < 1e-15);
+  CHECK((s[1].correction_m - (attempts[3].point_m - attempts[2].point_m)).norm() < 1e-15);
+}

@@ -121,9 +121,19 @@ std::vector<SweepPoint> expandSweep(const std::vector<SweepAxis>& axes) {
     for (const auto& p : points)
       for (const auto& value : axis.values) {
         SweepPoint q = p;
-        const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-        q.name += (q.name.empty() ? "" : ",") + axis.key + "=" + text;
-        q.assignments.push_back(axis.key + "=" + value.dump());
+        const auto assign = [&q](const std::string& key, const common::Json& v) {
+          const std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+          q.name += (q.name.empty() ? "" : ",") + key + "=" + text;
+          q.assignments.push_back(key + "=" + v.dump());
+        };
+        // An object value is several assignments at once (one group per object, not their product):
+        // {"type": "bls", "inputs": "raw"} under "policy" sets policy.inputs and policy.type; under the axis
+        // "groups" the members are whole key paths ({"policy.type": "bls", "trials.insertions": 20}).
+        if (value.is_object() && !value.empty())
+          for (auto member = value.begin(); member != value.end(); ++member)
+            assign(axis.key == kGroupsAxis ? member.key() : axis.key + "." + member.key(), *member);
+        else
+          assign(axis.key, value);
         next.push_back(std::move(q));
       }
     points = std::move(next);

@@ -42,6 +42,8 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.reversal_step_ratio = r.inRange("reversal_step_ratio", 0.05, 1.0, p.reversal_step_ratio);
   p.torque_step_m = r.inRange("torque_step_m", 1e-5, 0.05, p.calibration_radius_m);
   p.input_scaling = r.oneOf("input_scaling", {"per_newton", "raw"}, p.input_scaling);
+  p.inputs = r.oneOf("inputs", {"raw", "tool_frame", "contact_polar"}, p.inputs);
+  p.search_disk_clip = r.boolean("search_disk_clip", p.search_disk_clip);
   r.finish();
   return p;
 }
@@ -89,6 +91,9 @@ SensingSpec parseSensing(const common::JsonReader& r) {
   s.debounce_s = r.inRange("debounce_s", 0.0, 1.0, s.debounce_s);
   s.success_depth_m = r.inRange("success_depth_m", 0.0, 0.02, s.success_depth_m);
   s.success_rule = common::readEnum(r, "success_rule", kSuccessRuleNames, s.success_rule);
+  s.success_max_offset_m = r.inRange("success_max_offset_m", 0.0, 1.0, s.success_max_offset_m);
+  s.retare_s = r.inRange("retare_s", 0.0, 1.0, s.retare_s);
+  s.disturbance_tracking_m = r.inRange("disturbance_tracking_m", 0.0, 0.05, s.disturbance_tracking_m);
   if (s.success_rule == SuccessRule::Depth && !(s.success_depth_m > 0))
     throw r.error("success_rule", "'depth' needs success_depth_m > 0 (the depth is then the whole test)");
   r.finish();

@@ -32,6 +32,9 @@ struct SeedsSpec {
 inline constexpr long long kMaxSeed = 1LL << 53;
 inline constexpr int kMaxSeedCount = 100000;
 
+/// The sweep axis whose values are objects of whole key paths, one group each (see expandSweep).
+inline constexpr const char* kGroupsAxis = "groups";
+
 /// One axis of a sweep: a key path (as for --set) and its values.
 struct SweepAxis {
   std::string key;
@@ -76,7 +79,10 @@ struct SweepPoint {
 };
 
 /// The product of the axes in their order in the vector (the last axis varies fastest); one empty point
-/// without axes. The batch planner (harness/src/batch/run_plan.cpp) first arranges the axes in the order the
+/// without axes. A value that is a non-empty object sets each of its members under the axis's key (one
+/// point per object, named "key.a=x,key.b=y" in the object's key order): groups that differ in several keys.
+/// Under the axis "groups" (kGroupsAxis) an object's members are whole key paths: {"policy.type": "oracle",
+/// "trials.insertions": 20} is the group "policy.type=oracle,trials.insertions=20". The batch planner (harness/src/batch/run_plan.cpp) first arranges the axes in the order the
 /// experiment file writes them, which common::Json does not keep.
 std::vector<SweepPoint> expandSweep(const std::vector<SweepAxis>& axes);
 

@@ -42,6 +42,16 @@ struct PolicySpec {
   /// wrench as measured. Every contact settles at the same press force, so |F| carries no information,
   /// and once the BLS z-scores its inputs on the calibration data a near-constant Fz would only amplify noise.
   std::string input_scaling = "per_newton";
+  /// What the learned policies see of the wrench (tasks/peg_ring/input_map.hpp): "raw" (default, the paper's
+  /// six components through input_scaling and the BLS's z-score), "tool_frame" (the wrench at the peg's tip
+  /// on fixed physical scales), "contact_polar" (the tip lever's direction, size and their product).
+  std::string inputs = "raw";
+  /// The next point of bls* and torque_direction is kept inside the search disk (search_radius_m around the
+  /// start point): the cell's workspace limit. false: the ablation without it.
+  bool search_disk_clip = true;
+  /// Not a file key: the peg tip's position in the sensor frame, from the tool description (run.cpp sets it
+  /// from the world's tool; the tool_frame and contact_polar maps use it).
+  Eigen::Vector3d tool_tip_in_sensor_m = Eigen::Vector3d(0, 0, -0.08);
 };
 
 /// Where the first insertion of a trial starts: uniform over the annulus r in [min, max] around the ring
@@ -101,6 +111,20 @@ struct SensingSpec {
   double debounce_s = 0.003;          ///< the guard's crossing must hold this long
   double success_depth_m = 0.0015;    ///< the tip must be this far below the ring's nominal top to succeed
   SuccessRule success_rule = SuccessRule::Force;
+  /// The fixture check: a success is taken only at a point within this distance of the insertion's start
+  /// point (the robot's belief of the hole). Within 30 mm of the belief (the ring's 35 mm outer radius less
+  /// the 5 mm uncertainty of the belief) the peg stands on the ring or in its hole, so a depth success there
+  /// is in the hole; beyond, the peg can stand on the table beside the ring, as deep as in the hole. This
+  /// keeps the success test independent of policy.search_disk_clip (0 = off).
+  double success_max_offset_m = 0.03;
+  /// Re-tare when unloaded: the mean of the first retare_s of every insertion (the peg hanging still above
+  /// the start point) is subtracted from the insertion's readings, as a cell re-tares between insertions
+  /// (0 = off: only the world's own tare at its start).
+  double retare_s = 0.0;
+  /// An attempt whose flange was off its commanded xy by more than this when the guard tripped (a push: the
+  /// robot's own encoders against its command) is marked disturbed and not learned (0 = off). At the trip, not
+  /// before: the transfer's tracking lag reaches 1.3 mm early in an undisturbed descent and has decayed by then.
+  double disturbance_tracking_m = 0.0;
 };
 
 const char* successRuleName(SuccessRule rule);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "tasks/peg_ring/input_map.hpp"
 #include "tasks/peg_ring/relabel.hpp"
 
 namespace tasks::peg_ring {
@@ -13,17 +14,18 @@ bls::Config configFor(const PolicySpec& spec, std::uint64_t seed) {
   c.seed = seed;
   c.update = spec.type == PolicyType::BlsRecursiveRidge ? bls::UpdateMethod::recursive_ridge
                                                         : bls::UpdateMethod::greville;
+  // The tool_frame and contact_polar maps are on fixed physical scales: no z-score fitted on the probes.
+  if (inputMapFromName(spec.inputs) != InputMap::Raw) c.standardize_inputs = false;
   return c;
 }
 
-Wrench policyInput(const Wrench& w, const PolicySpec& spec) {
-  if (spec.input_scaling == "raw") return w;
-  return w / std::max(1.0, w.head<3>().norm());
+Eigen::VectorXd policyInput(const Wrench& w, const PolicySpec& spec) {
+  return mapInputs(w, inputMapFromName(spec.inputs), spec.input_scaling, spec.tool_tip_in_sensor_m);
 }
 
 void toRows(const std::vector<LabelledSample>& samples, const PolicySpec& spec, Eigen::MatrixXd& X,
             Eigen::MatrixXd& Y) {
-  X.resize(static_cast<Eigen::Index>(samples.size()), 6);
+  X.resize(static_cast<Eigen::Index>(samples.size()), inputDimension(inputMapFromName(spec.inputs)));
   Y.resize(static_cast<Eigen::Index>(samples.size()), 2);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     X.row(static_cast<Eigen::Index>(i)) = policyInput(samples[i].wrench, spec).transpose();
@@ -45,7 +47,10 @@ void BlsPolicy::calibrate(const std::vector<LabelledSample>& samples) {
 Eigen::Vector2d BlsPolicy::nextPoint(const AttemptObservation& failed, int) {
   Eigen::Vector2d step = clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
   if (step.dot(last_step_m_) < 0) step = clipCorrection(step, spec_.reversal_step_ratio * last_step_m_.norm());
-  const Eigen::Vector2d next = start_m_ + clipCorrection(failed.point_m + step - start_m_, spec_.search_radius_m);
+  const Eigen::Vector2d next = spec_.search_disk_clip
+                                   ? Eigen::Vector2d(start_m_ + clipCorrection(failed.point_m + step - start_m_,
+                                                                               spec_.search_radius_m))
+                                   : Eigen::Vector2d(failed.point_m + step);
   last_step_m_ = next - failed.point_m;
   return next;
 }
@@ -56,7 +61,7 @@ void BlsPolicy::endInsertion(const std::vector<AttemptObservation>& attempts, bo
   if (samples.empty()) return;
   Eigen::MatrixXd X, Y;
   toRows(samples, spec_, X, Y);
-  model_.addSamples(X, Y);
+  new_directions_ += static_cast<int>(model_.addSamples(X, Y).new_directions);
 }
 
 std::optional<Eigen::Vector2d> BlsPolicy::predictCorrection(const Wrench& wrench) const {

@@ -1,5 +1,6 @@
 #include "tasks/peg_ring/context.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "tasks/peg_ring/sensing.hpp"
@@ -25,7 +26,7 @@ void PegRingContext::setWorld(std::unique_ptr<sim::World> world) {
   if (world_) time_offset_s_ += world_->time_s();
   world_ = std::move(world);
   tip_offset_m_ = world_->flangeToToolTip().translation();
-  wrench_ = readSensor();
+  wrench_ = readSensor() - tare_;
   filtered_.clear();
   filtered_.push(wrench_);
 }
@@ -36,6 +37,11 @@ void PegRingContext::beginTrial(TrialRecord* record, std::uint64_t robot_seed) {
   flange_error_m_.setZero();
   observations_.clear();
   last_success_ = false;
+  tare_.setZero();
+  tare_sum_.setZero();
+  tare_count_ = 0;
+  tare_start_s_ = now();
+  tare_ready_ = !(spec_.sensing.retare_s > 0);
   motion_.stop();
   descent_ = DescentState::Running;
 }
@@ -91,13 +97,28 @@ void PegRingContext::physicsStep() {
   }
   world_->step();
   ++steps_;
-  wrench_ = readSensor();
+  const Wrench reading = readSensor();
+  if (!tare_ready_) {
+    tare_sum_ += reading;
+    ++tare_count_;
+    if (now() - tare_start_s_ >= spec_.sensing.retare_s - 1e-12) {
+      tare_ = tare_sum_ / tare_count_;
+      tare_ready_ = true;
+    }
+  }
+  wrench_ = reading - tare_;
   filtered_.push(wrench_);
   if (recorder_ && recorder_->due(now())) recordFrame();
   if (descent_ != DescentState::Running) return;
+  if (contact_time_s_ < 0)
+    descent_tracking_m_ = std::max(
+        descent_tracking_m_,
+        (world_->flangePose().translation() - world_->commandedFlangePose().translation()).head<2>().norm());
   const double t = now();
   if (contact_time_s_ < 0 && motion_.guardTripped()) {
     contact_time_s_ = t;
+    contact_tracking_m_ =
+        (world_->flangePose().translation() - world_->commandedFlangePose().translation()).head<2>().norm();
     // Press with a defined force where the contact is, instead of the tracking lag of the motion.
     Eigen::Vector3d press = motion_.setPoint();
     press.z() = measuredTip().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
@@ -144,6 +165,8 @@ void PegRingContext::beginDescent(const Eigen::Vector3d& from) {
   contact_time_s_ = motion_end_s_ = -1;
   average_sum_.setZero();
   average_count_ = 0;
+  descent_tracking_m_ = 0;
+  contact_tracking_m_ = 0;
   decision_contact_ = false;
   descent_ = DescentState::Running;
 }
@@ -187,7 +210,12 @@ bool PegRingContext::concludeAttempt() {
   const bool deep_enough = measuredTip().z() < ring_top_z_m_ - spec_.sensing.success_depth_m;
   const bool force_says = spec_.sensing.success_rule == SuccessRule::Depth ||
                           a.wrench_distance_n < spec_.sensing.success_threshold_n;
-  a.detected_success = decision_contact_ && force_says && (spec_.sensing.success_depth_m <= 0 || deep_enough);
+  // The start point of this insertion (its first attempt's point): the robot's belief of the hole.
+  const Eigen::Vector2d belief = observations_.empty() ? target_xy_m_ : observations_.front().point_m;
+  const bool over_fixture = spec_.sensing.success_max_offset_m <= 0 ||
+                            (target_xy_m_ - belief).norm() <= spec_.sensing.success_max_offset_m;
+  a.detected_success = decision_contact_ && force_says && over_fixture &&
+                       (spec_.sensing.success_depth_m <= 0 || deep_enough);
   const sim::GroundTruth truth = world_->groundTruth();
   a.inserted = truth.peg_inserted;
   a.insertion_depth_m = truth.peg_insertion_depth_m;
@@ -198,7 +226,14 @@ bool PegRingContext::concludeAttempt() {
     a.has_prediction = true;
     a.prediction_m = *p;
   }
-  observations_.push_back({target_xy_m_, decision_wrench_});
+  const bool disturbed =
+      spec_.sensing.disturbance_tracking_m > 0 && contact_tracking_m_ > spec_.sensing.disturbance_tracking_m;
+  a.disturbed = disturbed;
+  if (spec_.sensing.disturbance_tracking_m > 0) {
+    a.tracking_max_m = descent_tracking_m_;
+    a.tracking_at_contact_m = contact_tracking_m_;
+  }
+  observations_.push_back({target_xy_m_, decision_wrench_, disturbed});
   last_success_ = a.detected_success;
   if (record_) record_->attempt_log.push_back(a);
   return last_success_;

@@ -36,6 +36,9 @@ Json toJson(const AttemptRecord& a) {
   if (a.has_next) j["next_point_m"] = vec(a.next_point_m);
   if (a.has_prediction) j["prediction_m"] = vec(a.prediction_m);
   if (!a.flange_error_m.isZero()) j["flange_error_m"] = vec(a.flange_error_m);
+  if (a.disturbed) j["disturbed"] = true;
+  if (a.tracking_max_m > 0) j["tracking_max_m"] = a.tracking_max_m;
+  if (a.tracking_at_contact_m > 0) j["tracking_at_contact_m"] = a.tracking_at_contact_m;
   return j;
 }
 
@@ -59,6 +62,9 @@ AttemptRecord attemptFromJson(const Json& j) {
     a.prediction_m = vecFrom<2>(j.at("prediction_m"));
   }
   if (j.contains("flange_error_m")) a.flange_error_m = vecFrom<3>(j.at("flange_error_m"));
+  if (j.contains("disturbed")) a.disturbed = j.at("disturbed").get<bool>();
+  if (j.contains("tracking_max_m")) a.tracking_max_m = j.at("tracking_max_m").get<double>();
+  if (j.contains("tracking_at_contact_m")) a.tracking_at_contact_m = j.at("tracking_at_contact_m").get<double>();
   return a;
 }
 
@@ -106,6 +112,7 @@ Json toJson(const TrialRecord& t) {
             {"steps", t.steps},
             {"sim_time_s", t.sim_time_s}};
   if (!t.grasp.isZero()) j["grasp"] = toJson(t.grasp);
+  if (t.model_new_directions > 0) j["model_new_directions"] = t.model_new_directions;
   if (!t.error.empty()) j["error"] = t.error;
   return j;
 }
@@ -142,6 +149,7 @@ TrialRecord trialFromJson(const Json& j) {
   t.steps = j.at("steps").get<long long>();
   t.sim_time_s = j.at("sim_time_s").get<double>();
   if (j.contains("grasp")) t.grasp = graspFromJson(j.at("grasp"));
+  if (j.contains("model_new_directions")) t.model_new_directions = j.at("model_new_directions").get<int>();
   if (j.contains("error")) t.error = j.at("error").get<std::string>();
   return t;
 }

@@ -33,6 +33,7 @@ std::optional<Eigen::Vector2d> TorqueDirectionPolicy::predictCorrection(const Wr
 
 Eigen::Vector2d TorqueDirectionPolicy::nextPoint(const AttemptObservation& failed, int) {
   const Eigen::Vector2d next = failed.point_m + *predictCorrection(failed.wrench);
+  if (!spec_.search_disk_clip) return next;
   return start_m_ + clipCorrection(next - start_m_, spec_.search_radius_m);
 }
 

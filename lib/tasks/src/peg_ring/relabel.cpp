@@ -18,7 +18,8 @@ std::vector<LabelledSample> relabelAttempts(const std::vector<AttemptObservation
   const auto labels = relabelCorrections(points);
   std::vector<LabelledSample> samples;
   samples.reserve(labels.size());
-  for (std::size_t i = 0; i < labels.size(); ++i) samples.push_back({attempts[i].wrench, labels[i]});
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (!attempts[i].disturbed) samples.push_back({attempts[i].wrench, labels[i]});
   return samples;
 }
 

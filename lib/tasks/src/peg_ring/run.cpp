@@ -121,7 +121,12 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
                 dmp::readSkillFile(spec.skill_paths.at("retract"))};
   // Only `oracle` is handed the ground truth (the ring's true centre in the trial's current world).
   PegRingContext* live = nullptr;
-  auto policy = makePolicy(spec.policy, common::mixSeed(seed, kPolicyStream), [&live] { return trueCentre(live->world()); });
+  // The tool transform the robot knows from its tool description (the tip in the sensor frame), for the
+  // input maps that move the wrench to the tip.
+  PolicySpec policy_spec = spec.policy;
+  policy_spec.tool_tip_in_sensor_m =
+      sim::World(world_spec, common::mixSeed(seed, kCalibrationStream)).flangeToToolTip().translation();
+  auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live] { return trueCentre(live->world()); });
   PegRingContext ctx(spec, world_spec, skills, *policy);
   live = &ctx;
   bt::Factory factory;
@@ -217,6 +222,7 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
     }
     rec.attempts = rec.success ? ctx.attempts() : budget;
     rec.model_samples = policy->modelSamples();
+    rec.model_new_directions = policy->modelNewDirections();
     rec.steps = ctx.steps() - steps0;
     rec.sim_time_s = ctx.now();
     if (trace) {

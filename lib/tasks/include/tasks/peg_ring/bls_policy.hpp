@@ -27,6 +27,7 @@ class BlsPolicy final : public Policy {
   void endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) override;
   std::optional<Eigen::Vector2d> predictCorrection(const Wrench& wrench) const override;
   int modelSamples() const override { return static_cast<int>(model_.samples()); }
+  int modelNewDirections() const override { return new_directions_; }
   const bls::BroadLearningSystem& model() const { return model_; }
 
  private:
@@ -34,6 +35,7 @@ class BlsPolicy final : public Policy {
   bls::BroadLearningSystem model_;
   Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_step_m_ = Eigen::Vector2d::Zero();  ///< this insertion's previous step (0 before any)
+  int new_directions_ = 0;
 };
 
 }  // namespace tasks::peg_ring

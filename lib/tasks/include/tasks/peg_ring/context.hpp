@@ -123,7 +123,15 @@ class PegRingContext {
 
   GuardedMotion motion_;
   Eigen::Vector2d target_xy_m_ = Eigen::Vector2d::Zero();
-  Wrench wrench_ = Wrench::Zero();  ///< latest sensor sample as the robot reads it
+  Wrench wrench_ = Wrench::Zero();  ///< latest sensor sample as the robot reads it (after the re-tare)
+  // re-tare of this trial (sensing.retare_s)
+  Wrench tare_ = Wrench::Zero();
+  Wrench tare_sum_ = Wrench::Zero();
+  int tare_count_ = 0;
+  double tare_start_s_ = 0;
+  bool tare_ready_ = true;
+  double descent_tracking_m_ = 0;  ///< largest xy tracking error of this descent before contact
+  double contact_tracking_m_ = 0;  ///< xy tracking error when the guard tripped
   WrenchWindow filtered_;           ///< the last sensing.filter_window_s of samples
   int guard_debounce_steps_ = 1;
   // sensing of the current descent

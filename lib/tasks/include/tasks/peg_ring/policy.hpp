@@ -27,6 +27,8 @@ class Policy {
   virtual std::optional<Eigen::Vector2d> predictCorrection(const Wrench& wrench) const = 0;
   /// Training samples in the model (0 for policies without one).
   virtual int modelSamples() const = 0;
+  /// Greville's new-direction branches taken by the updates so far (0 for other policies).
+  virtual int modelNewDirections() const { return 0; }
 };
 
 /// The policy an experiment names. `seed` feeds the policy's own RNG (random probing, BLS weights).

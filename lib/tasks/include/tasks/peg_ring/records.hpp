@@ -25,6 +25,11 @@ struct AttemptRecord {
   double end_time_s = 0;          ///< trial time when the attempt ended
   /// The arm's repeatability error of this attempt's commanded point (robot model; logged when on).
   Eigen::Vector3d flange_error_m = Eigen::Vector3d::Zero();
+  bool disturbed = false;  ///< the cell saw the descent disturbed (not learned; logged when true)
+  /// With the disturbance guard on: the largest xy tracking error of the descent before contact and the one at
+  /// the guard's trip (m; logged when the guard is on).
+  double tracking_max_m = 0;
+  double tracking_at_contact_m = 0;
 };
 
 /// How the peg sat in the gripper (robot model): offset off the flange axis, tilt as a rotation vector
@@ -53,6 +58,8 @@ struct TrialRecord {
   std::vector<AttemptRecord> attempt_log;
   std::vector<DisturbanceEvent> disturbances;
   int model_samples = 0;  ///< training samples in the policy's model after this trial's update
+  /// Greville's new-direction branch (eq. 19, c != 0) taken by the run's updates so far (logged when > 0).
+  int model_new_directions = 0;
   long long steps = 0;
   double sim_time_s = 0;
   std::string error;      ///< a physics failure of this trial (the run goes on); empty when fine

@@ -13,7 +13,8 @@ namespace tasks::peg_ring {
 std::vector<Eigen::Vector2d> relabelCorrections(const std::vector<Eigen::Vector2d>& points);
 
 /// The failed attempts of a successful insertion as training samples (wrench_i, p* − p_i). The last
-/// attempt (the success) gives no sample: its wrench is the success signature, not a contact offset.
+/// attempt (the success) gives no sample: its wrench is the success signature, not a contact offset. An
+/// attempt the cell saw disturbed gives no sample either (its point still counts in the later labels).
 std::vector<LabelledSample> relabelAttempts(const std::vector<AttemptObservation>& attempts);
 
 }  // namespace tasks::peg_ring

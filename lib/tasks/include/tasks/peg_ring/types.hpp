@@ -10,6 +10,9 @@ using Wrench = Eigen::Matrix<double, 6, 1>;  ///< force (N) then torque (N·m), 
 struct AttemptObservation {
   Eigen::Vector2d point_m = Eigen::Vector2d::Zero();  ///< insertion point, world xy
   Wrench wrench = Wrench::Zero();                     ///< contact wrench
+  /// The cell saw this attempt disturbed (sensing.disturbance_tracking_m: the flange was off its commanded xy
+  /// when the guard tripped); its wrench is not learned.
+  bool disturbed = false;
 };
 
 /// A training sample of the policy: contact wrench -> correction towards the hole (world xy).
