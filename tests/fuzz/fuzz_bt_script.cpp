@@ -1,5 +1,5 @@
 // The script parser and evaluator: any text is parsed (a SyntaxError must point inside the text), bound to
-// a blackboard with entries of every scriptable type and evaluated (a LogicError is the answer to a type
+// a blackboard with entries of every scriptable type and evaluated (an InputError is the answer to a type
 // error); then the same text as a `_skipIf` attribute and as a Script node goes through the XML reader,
 // which must reject exactly what the parser rejects, with a line and a column.
 #include "bt/bt.hpp"
@@ -41,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (int k = 0; k < 2; ++k) (void)program->evaluate();
     } catch (const bt::script::SyntaxError& e) {
       fuzz::check(e.offset() <= code.size(), "bind error offset past the end of the script");
-    } catch (const bt::LogicError&) {
+    } catch (const common::InputError& e) {  // a run-time error: one line, like every InputError
+      fuzz::check(std::string(e.what()).find('\n') == std::string::npos, "InputError message is not one line");
     }
   } catch (const bt::script::SyntaxError& e) {
     parses = false;
@@ -61,7 +62,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string what = e.what();
     fuzz::check(what.find('\n') == std::string::npos, "InputError message is not one line");
     if (!parses) fuzz::check(e.where().line == 2 && e.where().column >= 1, "a syntax error without line 2 and a column");
-  } catch (const bt::LogicError&) {
   }
   return 0;
 }
