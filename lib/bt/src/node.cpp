@@ -16,20 +16,6 @@ Node::Node(std::string name, NodeConfig config, NodeCategory category)
 
 Node::~Node() = default;
 
-inline Status Node::record(Status result) {
-  ++counts_.ticks;
-  // Success and Failure first, without a jump table: they are what nearly every tick returns.
-  if (result == Status::Success) {
-    ++counts_.successes;
-  } else if (result == Status::Failure) {
-    ++counts_.failures;
-  } else if (result != Status::Running || category_ == NodeCategory::Condition) {
-    return recordUnusual(result);
-  }
-  setStatus(result);
-  return result;
-}
-
 Status Node::recordUnusual(Status result) {
   switch (result) {
     case Status::Running:
@@ -41,12 +27,6 @@ Status Node::recordUnusual(Status result) {
       return result;
     default: throw LogicError(path() + ": tick() returned IDLE");
   }
-}
-
-Status Node::executeTick() {
-  // Most nodes have no scripts: one predictable branch, and record() inlined here.
-  if (__builtin_expect(scripts_ != nullptr, 0)) return executeScriptedTick();
-  return record(tick());
 }
 
 // BehaviorTree.CPP v4: _failureIf, _successIf and _skipIf are checked only when the node starts (Idle), and
@@ -104,11 +84,8 @@ void Node::haltChildren(std::size_t first) {
   for (std::size_t i = first; i < children_.size(); ++i) children_[i]->haltNode();
 }
 
-void Node::setStatus(Status status) {
-  if (status == status_) return;
-  const Status from = status_;
-  status_ = status;
-  for (TreeObserver* observer : config_.context->observers) observer->onTransition(*this, from, status);
+void Node::notify(Status from, Status to) {
+  for (TreeObserver* observer : config_.context->observers) observer->onTransition(*this, from, to);
 }
 
 const PortBinding* Node::findPort(std::string_view port) const noexcept {

@@ -81,8 +81,12 @@ class Node {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
-  /// Ticks the node: calls tick(), counts, records the new status, notifies observers.
-  Status executeTick();
+  /// Ticks the node: calls tick(), counts, records the new status, notifies observers. Inline, so that a
+  /// parent's loop over its children pays one call per child (the virtual tick()).
+  Status executeTick() {
+    if (__builtin_expect(scripts_ != nullptr, 0)) return executeScriptedTick();
+    return record(tick());
+  }
   /// Halts the node if it is Running (halt() is called exactly once), then sets it Idle.
   void haltNode();
 
@@ -131,7 +135,12 @@ class Node {
   /// Called by haltNode() when the node is Running: stop what runs (control nodes halt children).
   virtual void halt() {}
 
-  void setStatus(Status status);
+  void setStatus(Status status) {
+    if (status == status_) return;
+    const Status from = status_;
+    status_ = status;
+    if (!config_.context->observers.empty()) notify(from, status);
+  }
   /// The typed storage behind an input port, for nodes that read it every tick without a name lookup.
   /// Check written() before reading a blackboard-bound entry.
   template <class T>
@@ -160,8 +169,21 @@ class Node {
   /// Called once by the builder after the children are attached: size per-child state here, so
   /// that ticks never allocate.
   virtual void afterChildrenAttached() {}
-  Status record(Status result);
+  Status record(Status result) {
+    ++counts_.ticks;
+    // Success and Failure first, without a jump table: they are what nearly every tick returns.
+    if (result == Status::Success) {
+      ++counts_.successes;
+    } else if (result == Status::Failure) {
+      ++counts_.failures;
+    } else if (result != Status::Running || category_ == NodeCategory::Condition) {
+      return recordUnusual(result);
+    }
+    setStatus(result);
+    return result;
+  }
   Status recordUnusual(Status result);
+  void notify(Status from, Status to);
   Status executeScriptedTick();
   const Entry& inputEntry(std::string_view port, const std::type_info& type) const;
   Entry& outputEntry(std::string_view port, const std::type_info& type);
