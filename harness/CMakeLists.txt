@@ -14,7 +14,7 @@ add_custom_target(harness_version
 # scripts/install-deps installs from viewer/package-lock.json.
 set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
 set(viewer_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp)
-file(GLOB viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/*)
+file(GLOB_RECURSE viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/*)
 find_program(SKILL_NODE node)
 if(NOT SKILL_NODE)
   message(FATAL_ERROR "node not found: scripts/install-deps installs it (the viewer page is built with node)")

@@ -77,6 +77,9 @@ add_test(NAME "results: fast results are not stale"
 set_tests_properties("results: fast results are not stale" PROPERTIES LABELS results TIMEOUT 900)
 
 # The replay page of `harness view` in Debian's headless Chromium (skipped, exit 77, without a browser).
+add_test(NAME "viewer: only viewer/src/tasks/*.js knows a task"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/generic_parts_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("viewer: only viewer/src/tasks/*.js knows a task" PROPERTIES LABELS viewer)
 add_test(NAME "viewer: replay page in headless Chromium (bodies, peg pose, tree statuses, screenshot)"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/viewer)

@@ -1,7 +1,7 @@
 // Bundles the viewer (three, uPlot and src/*.js) into one inline script and writes the page template into
 // a C++ source file for the harness: `node build.mjs OUT.cpp`. The template keeps one placeholder,
 // @DATA@ (and @TITLE@), which `harness view` fills.
-import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -15,11 +15,25 @@ if (!existsSync(join(here, 'node_modules/three')) || !existsSync(join(here, 'nod
   console.error('viewer/node_modules is missing or incomplete: run scripts/install-deps (it runs npm ci in viewer/)');
   process.exit(1);
 }
-const { buildSync } = await import('esbuild');
-const bundle = buildSync({
+const { build } = await import('esbuild');
+// `virtual:task-modules`: every src/tasks/*.js, keyed by file name (src/task_modules.js checks what each
+// exports), so a new task's page needs its one module and no edit elsewhere.
+const taskFiles = readdirSync(join(here, 'src/tasks')).filter((f) => f.endsWith('.js')).sort();
+const taskModules = {
+  name: 'task-modules',
+  setup(build) {
+    build.onResolve({ filter: /^virtual:task-modules$/ }, () => ({ path: 'task-modules', namespace: 'virtual' }));
+    build.onLoad({ filter: /.*/, namespace: 'virtual' }, () => ({
+      resolveDir: join(here, 'src/tasks'),
+      contents: taskFiles.map((f, i) => `import * as m${i} from './${f}';`).join('\n') +
+        `\nexport default {${taskFiles.map((f, i) => `${JSON.stringify(f)}: m${i}`).join(', ')}};\n`,
+    }));
+  },
+};
+const bundle = (await build({
   entryPoints: [join(here, 'src/main.js')], bundle: true, minify: true, format: 'iife', write: false,
-  target: 'es2020', legalComments: 'none', logLevel: 'warning',
-}).outputFiles[0].text;
+  target: 'es2020', legalComments: 'none', logLevel: 'warning', plugins: [taskModules],
+})).outputFiles[0].text;
 const style = readFileSync(join(here, 'node_modules/uplot/dist/uPlot.min.css'), 'utf8') + readFileSync(join(here, 'src/style.css'), 'utf8');
 // The script sits inside <script>: no "</script" may appear in it.
 const script = bundle.replace(/<\/script/gi, '<\\/script');

@@ -114,6 +114,17 @@ try {
   console.log(`     ${trials.length} trial(s) in the page; checking ${trialId}`);
   check(trials.includes(trialId), `the trial picker lists ${trialId}`);
   await evaluate(`window.viewer.loadTrial(${JSON.stringify(trialId)})`);
+  // The page's task-specific parts come from one module per task (viewer/src/tasks/*.js), found by the build.
+  const modules = await evaluate('window.viewer.taskModules()');
+  const taskFiles = readdirSync(new URL('../../viewer/src/tasks/', import.meta.url)).filter((f) => f.endsWith('.js')).sort();
+  check(JSON.stringify(modules.map((m) => m.file).sort()) === JSON.stringify(taskFiles),
+    `the page bundles every module of viewer/src/tasks (${taskFiles.join(', ')}); page: ${modules.map((m) => m.file).join(', ')}`);
+  check(new Set(modules.map((m) => m.task)).size === modules.length, 'no two task modules claim the same task');
+  check(await evaluate('window.viewer.currentTask()') === rec.header.task,
+    `the trial is drawn by the module of its recording's task '${rec.header.task}'`);
+  const topLegend = await evaluate(`document.querySelector('#top .topview-legend')?.textContent ?? ''`);
+  check(topLegend.length > 0 && (await evaluate(`document.querySelectorAll('#top svg').length`)) === 1,
+    'the task module drew one top view, with its legend');
 
   const expected = rec.header.bodies.map((b) => b.name).sort();
   const bodies = (await evaluate('window.viewer.bodies()')).sort();

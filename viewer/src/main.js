@@ -3,8 +3,8 @@
 import { base64ToBytes, decodeRecording, frameAt, statusesAt, STATUS } from './recording.js';
 import { SceneView } from './scene.js';
 import { TreeView } from './tree.js';
-import { ForceChart, learningCurve } from './charts.js';
-import { TopView } from './topview.js';
+import { ForceChart } from './charts.js';
+import { moduleForTask, moduleForSummary, moduleList } from './task_modules.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 4];
 const $ = (id) => document.getElementById(id);
@@ -15,7 +15,6 @@ class Viewer {
     this.scene = new SceneView($('scene'));
     this.tree = new TreeView($('tree'));
     this.force = new ForceChart($('force'));
-    this.top = new TopView($('top'));
     this.t = 0;
     this.playing = false;
     this.speed = 1;
@@ -25,8 +24,7 @@ class Viewer {
     for (const trial of data.trials) {
       const o = document.createElement('option');
       o.value = trial.id;
-      o.textContent = trial.task === 'wiping' ? `${trial.id} · ${trial.attempts} stroke(s) · ${trial.success ? 'clean' : 'not clean'}`
-        : `${trial.id} · ${trial.policy} · ${trial.attempts} attempt(s) · ${trial.success ? 'success' : 'failed'}`;
+      o.textContent = moduleForTask(trial.task).pickerLabel(trial);
       picker.appendChild(o);
     }
     picker.addEventListener('change', () => this.loadTrial(picker.value));
@@ -41,10 +39,10 @@ class Viewer {
     $('play').addEventListener('click', () => this.toggle());
     $('slider').addEventListener('input', () => this.seek(Number($('slider').value) / 1000 * this.duration()));
     window.addEventListener('keydown', (e) => this.key(e));
-    // The learning curve of a peg-ring result (summary kind "result"); a wiping result has none.
-    if (data.summary?.kind === 'result') {
-      $('result-title').textContent = `${data.summary.experiment ?? ''}: learning curve of ${data.summary.groups?.length ?? 0} group(s)`;
-      learningCurve($('curve'), data.summary);
+    // The result's panel, drawn by the module of its summary's kind, if that module has one.
+    const resultModule = moduleForSummary(data.summary);
+    if (resultModule) {
+      $('result-title').textContent = resultModule.resultPanel($('curve'), data.summary);
     } else {
       $('result').hidden = true;
     }
@@ -62,19 +60,24 @@ class Viewer {
     this.rec = trial.rec;
     $('trial').value = id;
     const h = this.rec.header;
-    const a = h.trial;
-    const frames = `${h.frame_count} frames at ${h.rate_hz} Hz`;
-    $('trial-info').textContent = h.task === 'wiping'
-      ? `${h.experiment} · group ${h.group} · seed ${h.seed} · ${a.attempts} stroke(s) · ${a.parts_in_zone} of ${a.parts} parts in the end zone · ` +
-        `tree ${a.tree_status} · ${a.success ? 'clean' : 'not clean'} · ${frames}`
-      : `${h.experiment} · group ${h.group} · seed ${h.seed} · insertion ${h.insertion} · policy ${h.policy} · ` +
-        `${a.attempts} attempt(s), ${a.success ? 'force says inserted' : 'not inserted within the budget'}` +
-        `${a.inserted ? ' (truth: inserted)' : ' (truth: not inserted)'} · ${frames}`;
-    this.scene.load(this.rec);
+    this.module = moduleForTask(h.task);
+    $('trial-info').textContent = `${this.module.trialInfo(h)} · ${h.frame_count} frames at ${h.rate_hz} Hz`;
+    this.scene.load(this.rec, this.module);
     this.tree.load(h.tree);
-    this.force.load(this.rec);
-    this.top.load(this.rec);
+    this.force.load(this.rec, this.module);
+    this.loadTopView();
     this.seek(0);
+  }
+
+  // The task's view from above, with its legend under it.
+  loadTopView() {
+    const container = $('top');
+    container.textContent = '';
+    this.top = new this.module.TopView(container, this.rec);
+    const legend = document.createElement('div');
+    legend.className = 'topview-legend';
+    legend.textContent = this.top.legend ?? '';
+    container.appendChild(legend);
   }
 
   duration() { return this.rec ? this.rec.times[this.rec.times.length - 1] : 0; }
@@ -139,6 +142,9 @@ function installHook(viewer) {
   window.viewer = {
     ready: true,
     trials: () => viewer.data.trials.map((t) => t.id),
+    /// The task modules bundled into the page (viewer/src/tasks/*.js) and the current trial's.
+    taskModules: () => moduleList(),
+    currentTask: () => viewer.module?.task,
     loadTrial: (id) => { viewer.loadTrial(id); viewer.update(); return viewer.current.id; },
     seek: (t) => { viewer.seek(t); viewer.update(); viewer.scene.render(); return viewer.t; },
     time: () => viewer.t,

@@ -111,7 +111,8 @@ export class SceneView {
     this.render();
   }
 
-  load(rec) {
+  /// `module`: the trial's task module (tasks/*.js), which says where the camera looks.
+  load(rec, module) {
     this.rec = rec;
     for (const child of [...this.bodies.children]) {
       child.traverse((o) => o.geometry?.dispose());
@@ -127,16 +128,13 @@ export class SceneView {
       this.bodies.add(object);
       this.meshes[b.name] = object;
     }
-    // Look at the ring from the front, above; with an arm, from far enough back to hold the arm too (its link
-    // origins at the first frame); without a ring (a tabletop), at where the bodies start and the parts end.
-    const ring = rec.header.bodies.find((b) => b.shape === 'ring');
+    // Look from the front, above, at the points the task module names and at the arm's links at the first
+    // frame, from far enough back to hold them all.
     const view = new THREE.Vector3(0.16, -0.30, 0.20);
     const box = new THREE.Box3();
-    const at = (b) => new THREE.Vector3(...(b.pose ?? channel(rec, 0, 'pose:' + b.name, 3)));
-    if (ring) box.expandByPoint(at(ring));
-    for (const b of rec.header.bodies)
-      if (b.name.startsWith('link:') || (!ring && b.name !== 'table')) box.expandByPoint(at(b));
-    for (const p of rec.header.trial?.parts_final_m ?? []) box.expandByPoint(new THREE.Vector3(...p));
+    const at = (b) => b.pose ?? channel(rec, 0, 'pose:' + b.name, 3);
+    for (const p of module.focusPoints(rec, at)) box.expandByPoint(new THREE.Vector3(...p));
+    for (const b of rec.header.bodies) if (b.name.startsWith('link:')) box.expandByPoint(new THREE.Vector3(...at(b)));
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const target = sphere.center;
     if (sphere.radius > 0) view.setLength((1.1 * sphere.radius) / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)));
