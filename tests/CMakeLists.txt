@@ -75,6 +75,10 @@ endif()
 add_test(NAME "results: fast results are not stale"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate-results --check --fast --harness $<TARGET_FILE:harness>)
 set_tests_properties("results: fast results are not stale" PROPERTIES LABELS results TIMEOUT 900)
+# README.md's headline table is written from results/peg_ring/paper_regime by scripts/readme-headline.
+add_test(NAME "results: README's headline table is the committed result's"
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme-headline --check --harness $<TARGET_FILE:harness>)
+set_tests_properties("results: README's headline table is the committed result's" PROPERTIES LABELS results)
 
 # The replay page of `harness view` in Debian's headless Chromium (skipped, exit 77, without a browser).
 add_test(NAME "viewer: only viewer/src/tasks/*.js knows a task"
