@@ -45,7 +45,7 @@ function(skill_add_test_dir dir)
   catch_discover_tests(test_${dir} TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir})
 endfunction()
 
-skill_add_test_dir(common LIBS skill::common)
+skill_add_test_dir(common LIBS skill::common ZLIB::ZLIB)
 skill_add_test_dir(dmp LIBS skill::dmp)
 skill_add_test_dir(bt LIBS skill::bt)
 skill_add_test_dir(bls LIBS skill::bls)
@@ -75,6 +75,11 @@ endif()
 add_test(NAME "results: fast results are not stale"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/regenerate-results --check --fast --harness $<TARGET_FILE:harness>)
 set_tests_properties("results: fast results are not stale" PROPERTIES LABELS results TIMEOUT 900)
+# Committed folders keep their logs as runs/*.jsonl.gz: plotting from them equals plotting from plain logs.
+add_test(NAME "results: compressed run logs read as plain ones"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/compressed_logs_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compressed_logs)
+set_tests_properties("results: compressed run logs read as plain ones" PROPERTIES LABELS results)
 # README.md's headline table is written from results/peg_ring/paper_regime by scripts/readme-headline.
 add_test(NAME "results: README's headline table is the committed result's"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme-headline --check --harness $<TARGET_FILE:harness>)

@@ -6,10 +6,41 @@
 #include <fstream>
 #include <sstream>
 
+#include <zlib.h>
+
 #include "common/path_probe.hpp"
 
 namespace common {
 namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A whole gzip stream (or several concatenated, as `gzip` appends them), decompressed.
+std::string gunzip(const std::string& bytes, const std::string& path) {
+  std::string out;
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 32) != Z_OK) throw InputError({path, 0, 0, ""}, "cannot start gzip decompression");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  char chunk[1 << 16];
+  int rc = Z_OK;
+  while (true) {
+    z.next_out = reinterpret_cast<Bytef*>(chunk);
+    z.avail_out = sizeof chunk;
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.append(chunk, sizeof chunk - z.avail_out);
+    if (rc == Z_STREAM_END && z.avail_in > 0) {
+      inflateReset(&z);  // the next member of a multi-member file
+      continue;
+    }
+    if (rc != Z_OK) break;
+  }
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END) throw InputError({path, 0, 0, ""}, "not a complete gzip file (truncated or corrupt)");
+  return out;
+}
 
 std::string quoteList(std::initializer_list<const char*> choices) {
   std::string out;
@@ -92,7 +123,11 @@ std::string resolveRelativeTo(const std::string& base_file, const std::string& p
   return (fs::path(base_file).parent_path() / p).lexically_normal().string();
 }
 
-std::string readTextFile(const std::string& path) {
+bool textFileExists(const std::string& path) { return isRegularFile(path) || isRegularFile(path + ".gz"); }
+
+std::string readTextFile(const std::string& given) {
+  const bool compressed_copy = !endsWith(given, ".gz") && probePath(given).kind == PathKind::missing && isRegularFile(given + ".gz");
+  const std::string path = compressed_copy ? given + ".gz" : given;
   const PathProbe probe = probePath(path);
   if (probe.kind == PathKind::missing) throw InputError({path, 0, 0, ""}, "file not found");
   if (probe.kind == PathKind::directory) throw InputError({path, 0, 0, ""}, "is a directory, expected a file");
@@ -102,6 +137,7 @@ std::string readTextFile(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();
+  if (endsWith(path, ".gz")) text = gunzip(text, path);
   if (text.find('\0') != std::string::npos)
     throw InputError({path, 0, 0, ""}, "contains NUL bytes: a binary file, expected text");
   return text;

@@ -1,4 +1,5 @@
 # The commands that made this folder; scripts/regenerate-results runs them from the repository root with
 # $HARNESS (the binary) and $OUT (a scratch folder that then replaces this one).
+# summary-only
 "$HARNESS" run experiments/peg_ring_pushed.json --out "$OUT" --jobs 2 --quiet
 "$HARNESS" plot "$OUT" >/dev/null

@@ -22,7 +22,12 @@ Json readJsonFile(const std::string& path);
 Json parseJsonText(const std::string& text, const std::string& source);
 
 /// Reads a whole text file. Throws InputError if it is missing, a directory, or contains NUL bytes.
+/// A gzip file is read decompressed: `path` itself when it ends in ".gz", or `path` + ".gz" when `path` is
+/// missing (committed result logs are kept compressed, and every reader of a `.jsonl` reads them unchanged).
 std::string readTextFile(const std::string& path);
+
+/// Whether readTextFile(path) finds a file: `path`, or `path` + ".gz".
+bool textFileExists(const std::string& path);
 
 /// A path written inside the file `base_file` ("../worlds/peg_ring.json"), as a path from the current
 /// directory: relative paths are taken relative to base_file's folder; absolute ones stay. Normalized.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/json_file.hpp"
 #include "common/path_probe.hpp"
 #include "tasks/gnuplot.hpp"
 #include "tasks/peg_ring/paper_reference.hpp"
@@ -38,7 +39,7 @@ std::vector<std::vector<tasks::peg_ring::RunLog>> readGroups(const fs::path& dir
     for (const auto& seed : group.at("seeds")) {
       const fs::path log =
           dir / "runs" / (tasks::peg_ring::runId(group.at("name").get<std::string>(), seed.get<std::uint64_t>()) + ".jsonl");
-      if (common::pathExists(log.string())) groups[g].push_back(tasks::peg_ring::readRunLog(log.string()));
+      if (common::textFileExists(log.string())) groups[g].push_back(tasks::peg_ring::readRunLog(log.string()));
     }
   }
   return groups;
