@@ -80,10 +80,10 @@ add_test(NAME "results: compressed run logs read as plain ones"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/compressed_logs_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/compressed_logs)
 set_tests_properties("results: compressed run logs read as plain ones" PROPERTIES LABELS results)
-# README.md's headline table is written from results/peg_ring/paper_regime by scripts/readme-headline.
-add_test(NAME "results: README's headline table is the committed result's"
-         COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme-headline --check --harness $<TARGET_FILE:harness>)
-set_tests_properties("results: README's headline table is the committed result's" PROPERTIES LABELS results)
+# The READMEs' result tables are written from the committed results by scripts/readme-tables.
+add_test(NAME "results: the READMEs' tables are the committed results'"
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme-tables --check --harness $<TARGET_FILE:harness>)
+set_tests_properties("results: the READMEs' tables are the committed results'" PROPERTIES LABELS results)
 
 # The replay page of `harness view` in Debian's headless Chromium (skipped, exit 77, without a browser).
 add_test(NAME "viewer: only viewer/src/tasks/*.js knows a task"
