@@ -45,8 +45,8 @@ TEST_CASE("greville with lambda to zero equals the batch pseudo-inverse solution
     INFO("wide " << wide);
     CHECK(s.new_directions == (wide ? n - n0 : 0));  // wide: every row is new; tall: none is
     const Eigen::MatrixXd A = model.features(data.X.topRows(n));
-    CHECK(model.trainingMatrix() == A);
-    CHECK(bls_test::penroseResidual(A, model.pseudoInverse()) <= 1e-8);
+    const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
+    CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-8);  // P = A+ A
     const Eigen::MatrixXd W_pinv = minimumNormSolution(A, data.Y.topRows(n));
     CHECK(bls_test::relativeError(model.weights(), W_pinv) <= 1e-6);
     if (wide) CHECK((A * model.weights() - data.Y.topRows(n)).cwiseAbs().maxCoeff() <= 1e-8);  // interpolates
@@ -83,6 +83,7 @@ TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
   const bls_test::Dataset data = bls_test::nonlinearMap(120, 0.05, rng);
   bls::Config config = grevilleConfig(0.0);
   config.enhancement_nodes = 15;
+  config.keep_samples = true;
   bls::BroadLearningSystem model(config);
   model.fit(data.X.topRows(100), data.Y.topRows(100));
   model.addSamples(data.X.bottomRows(20), data.Y.bottomRows(20));
@@ -90,10 +91,11 @@ TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
   CHECK(s.nodes == 30);
   CHECK(s.new_directions == 8);
   const Eigen::MatrixXd A = model.features(data.X);
-  CHECK(model.trainingMatrix() == A);
+  const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
   INFO("kappa " << [&] { Eigen::JacobiSVD<Eigen::MatrixXd> svd(A); return svd.singularValues()(0) / svd.singularValues().tail(1)(0); }()
-       << " penrose " << bls_test::penroseResidual(A, model.pseudoInverse()));
-  CHECK(bls_test::penroseResidual(A, model.pseudoInverse()) <= 1e-7);
+       << " projector gap " << bls_test::relativeError(model.rowProjector(), pinv * A));
+  CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-7);
+  CHECK(bls_test::relativeError(model.pinvGram(), pinv * pinv.transpose()) <= 1e-6);
   CHECK(bls_test::relativeError(model.weights(), minimumNormSolution(A, data.Y)) <= 1e-6);
 }
 
@@ -114,14 +116,15 @@ TEST_CASE("duplicated new samples keep both update methods finite and the pseudo
     INFO("update " << bls::toString(update));
     CHECK(model.weights().allFinite());
     CHECK(model.predict(data.X).allFinite());
+    Eigen::MatrixXd Xall(22, 6), Yall(22, 2);
+    Xall << data.X.topRows(10), X, X;
+    Yall << data.Y.topRows(10), Y, Y;
+    const Eigen::MatrixXd A = model.features(Xall);
     if (update == bls::UpdateMethod::greville) {
-      CHECK(model.pseudoInverse().allFinite());
-      CHECK(bls_test::penroseResidual(model.trainingMatrix(), model.pseudoInverse()) <= 1e-8);
+      CHECK(model.pinvGram().allFinite());
+      const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
+      CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-8);
     } else {
-      Eigen::MatrixXd Xall(22, 6), Yall(22, 2);
-      Xall << data.X.topRows(10), X, X;
-      Yall << data.Y.topRows(10), Y, Y;
-      const Eigen::MatrixXd A = model.features(Xall);
       CHECK(bls_test::relativeError(model.weights(), ridge(A, Yall, 1e-2)) <= 1e-9);
     }
   }

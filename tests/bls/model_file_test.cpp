@@ -16,6 +16,7 @@ bls::Config smallConfig(bls::UpdateMethod update) {
   c.nodes_per_window = 4;
   c.enhancement_nodes = 20;
   c.update = update;
+  c.keep_samples = true;
   return c;
 }
 
@@ -29,14 +30,16 @@ TEST_CASE("the training-time A is reproduced exactly from the stored model") {
   model.addSamples(data.X.middleRows(40, 1), data.Y.middleRows(40, 1));
   model.addSamples(data.X.bottomRows(19), data.Y.bottomRows(19));
   model.addEnhancementNodes(5);
-  // The A that learning used (rows added in chunks of 40, 1, 19, columns added later) is bit-identical to
-  // the A computed afresh from the stored layers, here and after a save/load.
-  CHECK(model.trainingMatrix() == model.features(data.X));
+  // The samples that learning used (rows added in chunks of 40, 1, 19, columns added later) are kept as given,
+  // and the learner state reloads bit for bit.
   CHECK(model.sampleInputs() == data.X);
+  CHECK(model.samples() == 60);
   test_support::TempDir dir;
   model.save(dir.file("m.json"));
   const auto loaded = bls::BroadLearningSystem::load(dir.file("m.json"));
-  CHECK(loaded.trainingMatrix() == model.trainingMatrix());
+  CHECK(loaded.sampleInputs() == data.X);
+  CHECK(loaded.rowProjector() == model.rowProjector());
+  CHECK(loaded.pinvGram() == model.pinvGram());
   // A single sample's features do not depend on the batch it is evaluated in.
   CHECK(model.features(data.X.row(7)) == model.features(data.X).row(7));
 }
@@ -125,4 +128,71 @@ TEST_CASE("bad model files fail with the file and key named") {
   expectError(doc, "enhancement_groups[0].weights_t[0]");
   test_support::TempDir dir;
   CHECK_THROWS_AS(bls::BroadLearningSystem::load(dir.write("broken.json", "{\"kind\": ")), common::InputError);
+}
+
+TEST_CASE("a model without its samples stays the same size, reloads exactly and refuses new nodes") {
+  common::Random rng(45);
+  const bls_test::Dataset data = bls_test::nonlinearMap(400, 0.05, rng);
+  for (const auto update : {bls::UpdateMethod::greville, bls::UpdateMethod::recursive_ridge}) {
+    bls::Config c = smallConfig(update);
+    c.keep_samples = false;
+    bls::BroadLearningSystem model(c);
+    model.fit(data.X.topRows(12), data.Y.topRows(12));
+    model.addSamples(data.X.middleRows(12, 20), data.Y.middleRows(12, 20));
+    const std::size_t size_early = model.toJson().dump().size();
+    for (Eigen::Index i = 32; i < 400; ++i) model.addSamples(data.X.row(i), data.Y.row(i));
+    INFO("update " << bls::toString(update));
+    CHECK(model.samples() == 400);
+    CHECK(model.sampleInputs().rows() == 0);
+    const common::Json doc = model.toJson();
+    CHECK(!doc.contains("samples"));
+    CHECK(doc["samples_seen"] == 400);
+    // Only the digits of the numbers may change: the file does not grow with the samples.
+    CHECK(doc.dump().size() < size_early + size_early / 4);
+    auto loaded = bls::BroadLearningSystem::fromJson(doc, "m.json");
+    CHECK(loaded.samples() == 400);
+    CHECK(loaded.weights() == model.weights());
+    model.addSamples(data.X.topRows(5), data.Y.topRows(5));
+    loaded.addSamples(data.X.topRows(5), data.Y.topRows(5));
+    CHECK(loaded.predict(data.X) == model.predict(data.X));
+    CHECK_THROWS_AS(model.addEnhancementNodes(2), std::logic_error);
+    common::Json with_samples = doc;
+    with_samples["samples"] = {{"inputs", common::Json::array()}, {"targets", common::Json::array()}};
+    CHECK_THROWS_AS(bls::BroadLearningSystem::fromJson(with_samples, "m.json"), common::InputError);
+  }
+}
+
+TEST_CASE("a version 1 greville model file (every sample and A+) is still read") {
+  common::Random rng(46);
+  const bls_test::Dataset data = bls_test::nonlinearMap(60, 0.05, rng);
+  bls::BroadLearningSystem model(smallConfig(bls::UpdateMethod::greville));
+  model.fit(data.X.topRows(20), data.Y.topRows(20));
+  model.addSamples(data.X.middleRows(20, 20), data.Y.middleRows(20, 20));
+  // What the earlier format wrote: A+ (k x N) of the samples instead of P and G, no keep_samples, no count.
+  common::Json v1 = model.toJson();
+  v1["format_version"] = 1;
+  v1["config"].erase("keep_samples");
+  v1.erase("samples_seen");
+  v1.erase("row_projector");
+  v1.erase("pinv_gram");
+  const Eigen::MatrixXd A = model.features(data.X.topRows(40));
+  const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
+  common::Json rows = common::Json::array();
+  for (Eigen::Index i = 0; i < pinv.rows(); ++i) {
+    common::Json row = common::Json::array();
+    for (Eigen::Index j = 0; j < pinv.cols(); ++j) row.push_back(pinv(i, j));
+    rows.push_back(std::move(row));
+  }
+  v1["pseudo_inverse"] = std::move(rows);
+  auto loaded = bls::BroadLearningSystem::fromJson(v1, "old.json");
+  CHECK(loaded.config().keep_samples);
+  CHECK(loaded.samples() == 40);
+  CHECK(loaded.predict(data.X) == model.predict(data.X));
+  CHECK(bls_test::relativeError(loaded.rowProjector(), pinv * A) <= 1e-12);
+  CHECK(bls_test::relativeError(loaded.pinvGram(), pinv * pinv.transpose()) <= 1e-12);
+  loaded.addEnhancementNodes(2);  // the samples came along: the model can still grow
+  CHECK(loaded.nodes() == model.nodes() + 2);
+  common::Json future = model.toJson();
+  future["format_version"] = 3;
+  CHECK_THROWS_AS(bls::BroadLearningSystem::fromJson(future, "new.json"), common::InputError);
 }

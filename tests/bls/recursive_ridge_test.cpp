@@ -101,6 +101,7 @@ TEST_CASE("recursive ridge new enhancement nodes equal a batch ridge on the wide
   config.nodes_per_window = 5;
   config.enhancement_nodes = 30;
   config.ridge = 1e-2;
+  config.keep_samples = true;
   bls::BroadLearningSystem model(config);
   model.fit(data.X.topRows(100), data.Y.topRows(100));
   model.addSamples(data.X.bottomRows(50), data.Y.bottomRows(50));

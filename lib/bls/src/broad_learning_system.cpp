@@ -195,10 +195,11 @@ FitSummary BroadLearningSystem::fit(const Eigen::MatrixXd& X, const Eigen::Matri
 
   const Eigen::MatrixXd A = features(X);  // the same per-sample path as prediction: bit-identical rows
   weights_ = ridgeSolve(A, Y, config_.ridge, config_.rank_tolerance);
-  samples_x_ = X;
-  samples_y_ = Y;
+  samples_ = N;
+  samples_x_ = config_.keep_samples ? X : Eigen::MatrixXd(0, d);
+  samples_y_ = config_.keep_samples ? Y : Eigen::MatrixXd(0, Y.cols());
   if (config_.update == UpdateMethod::greville) {
-    greville_ = GrevilleState(A, bls::pseudoInverse(A, config_.rank_tolerance));
+    greville_ = GrevilleState::fromPseudoInverse(A, bls::pseudoInverse(A, config_.rank_tolerance));
     ridge_ = RecursiveRidge();
   } else {
     ridge_ = RecursiveRidge(ridgeInverseGram(A, config_.ridge));
@@ -215,6 +216,8 @@ FitSummary BroadLearningSystem::fit(const Eigen::MatrixXd& X, const Eigen::Matri
 Eigen::MatrixXd BroadLearningSystem::predict(const Eigen::MatrixXd& X) const { return features(X) * weights_; }
 
 void BroadLearningSystem::appendSamples(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
+  samples_ += X.rows();
+  if (!config_.keep_samples) return;
   const Eigen::Index N = samples_x_.rows();
   samples_x_.conservativeResize(N + X.rows(), Eigen::NoChange);
   samples_y_.conservativeResize(N + Y.rows(), Eigen::NoChange);
@@ -244,14 +247,22 @@ UpdateSummary BroadLearningSystem::addSamples(const Eigen::MatrixXd& X, const Ei
 UpdateSummary BroadLearningSystem::addEnhancementNodes(int m) {
   if (!fitted_) throw std::logic_error("BroadLearningSystem::addEnhancementNodes: model is not fitted");
   if (m < 1) throw std::invalid_argument("BroadLearningSystem::addEnhancementNodes: m must be >= 1");
+  if (!config_.keep_samples)
+    throw std::logic_error("BroadLearningSystem::addEnhancementNodes: the model keeps no samples "
+                           "(config.keep_samples = false), and new nodes are evaluated on every sample");
   UpdateSummary s;
   s.rows = m;
   const Eigen::MatrixXd Z = featureMatrix(samples_x_);
   EnhancementGroup group = drawEnhancementGroup(m, Z, groups_.size());
   const Eigen::MatrixXd H = groupMatrix(group, Z);
   if (config_.update == UpdateMethod::greville) {
+    // The column update starts from the pseudo-inverse of every sample's row (the O(N k^2) step the paper's
+    // column form needs anyway, since it works on A), then the compact row state is rebuilt from the result.
+    Eigen::MatrixXd A = features(samples_x_);
+    Eigen::MatrixXd A_pinv = bls::pseudoInverse(A, config_.rank_tolerance);
     for (Eigen::Index j = 0; j < H.cols(); ++j)
-      if (greville_.appendColumn(H.col(j), samples_y_, weights_, config_.rank_tolerance)) ++s.new_directions;
+      if (appendColumn(A, A_pinv, H.col(j), samples_y_, weights_, config_.rank_tolerance)) ++s.new_directions;
+    greville_ = GrevilleState::fromPseudoInverse(A, A_pinv);
   } else {
     ridge_.appendColumns(features(samples_x_), H, samples_y_, config_.ridge, weights_);
   }

@@ -56,6 +56,7 @@ Config configFromJson(const common::JsonReader& reader) {
   c.lasso_weight = reader.nonNegative("lasso_weight", c.lasso_weight);
   c.lasso_iterations = static_cast<int>(reader.integerInRange("lasso_iterations", 1, 100000, c.lasso_iterations));
   c.rank_tolerance = reader.inRange("rank_tolerance", 1e-300, 0.5, c.rank_tolerance);
+  c.keep_samples = reader.boolean("keep_samples", c.keep_samples);
   reader.finish();
   // Checked before anything is built: a batch must refuse a model that cannot fit before it writes.
   const double nodes = static_cast<double>(c.feature_windows) * c.nodes_per_window + c.enhancement_nodes;
@@ -88,7 +89,8 @@ common::Json configToJson(const Config& c) {
                       {"sparse_autoencoder", c.sparse_autoencoder},
                       {"lasso_weight", c.lasso_weight},
                       {"lasso_iterations", c.lasso_iterations},
-                      {"rank_tolerance", c.rank_tolerance}};
+                      {"rank_tolerance", c.rank_tolerance},
+                      {"keep_samples", c.keep_samples}};
 }
 
 }  // namespace bls

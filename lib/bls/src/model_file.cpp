@@ -1,5 +1,7 @@
 // The "bls_model" JSON file: everything needed to predict bit-identically and to keep learning exactly.
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "bls/broad_learning_system.hpp"
@@ -8,7 +10,9 @@
 namespace bls {
 namespace {
 
-constexpr int kFormatVersion = 1;
+// Version 2 keeps greville's k x k state (P = A+ A, G = A+ A+^T) instead of A+ (k x N), and the samples only
+// when config.keep_samples. Version 1 files (every sample and A+) are still read: P and G follow from them.
+constexpr int kFormatVersion = 2;
 
 common::Json matrixToJson(const Eigen::MatrixXd& M) {
   common::Json rows = common::Json::array();
@@ -70,10 +74,13 @@ common::Json BroadLearningSystem::toJson() const {
   for (const auto& g : groups_) groups.push_back({{"weights_t", matrixToJson(g.weights_t)}, {"scale", g.scale}});
   doc["enhancement_groups"] = std::move(groups);
   doc["weights"] = matrixToJson(weights_);
-  doc["samples"] = {{"inputs", matrixToJson(samples_x_)}, {"targets", matrixToJson(samples_y_)}};
-  if (config_.update == UpdateMethod::greville)
-    doc["pseudo_inverse"] = matrixToJson(greville_.pseudoInverse());
-  else
+  doc["samples_seen"] = samples_;
+  if (config_.keep_samples)
+    doc["samples"] = {{"inputs", matrixToJson(samples_x_)}, {"targets", matrixToJson(samples_y_)}};
+  if (config_.update == UpdateMethod::greville) {
+    doc["row_projector"] = matrixToJson(greville_.rowProjector());
+    doc["pinv_gram"] = matrixToJson(greville_.pinvGram());
+  } else
     doc["inverse_gram"] = matrixToJson(ridge_.inverseGram());
   return doc;
 }
@@ -87,10 +94,15 @@ BroadLearningSystem BroadLearningSystem::load(const std::string& path) {
 BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, const std::string& file) {
   const common::JsonReader r(document, file);
   if (r.string("kind") != "bls_model") throw r.error("kind", "expected \"bls_model\"");
-  if (r.integer("format_version") != kFormatVersion)
-    throw r.error("format_version", "unsupported version (this build reads " + std::to_string(kFormatVersion) + ")");
+  const auto version = r.integer("format_version");
+  if (version != 1 && version != kFormatVersion)
+    throw r.error("format_version", "unsupported version (this build reads 1 and " + std::to_string(kFormatVersion) + ")");
   BroadLearningSystem m;
   m.config_ = configFromJson(r.object("config"));
+  if (version == 1) {
+    if (r.object("config").has("keep_samples")) throw r.error("config.keep_samples", "not a key of version 1 files");
+    m.config_.keep_samples = true;  // version 1 kept every sample: the model can still add nodes
+  }
   const common::JsonReader norm = r.object("normalizer");
   m.normalizer_.mean = norm.vector("mean").transpose();
   const Eigen::Index d = m.normalizer_.mean.size();
@@ -134,14 +146,31 @@ BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, 
   const Eigen::Index k = m.nodes();
   m.weights_ = readMatrix(r, "weights", k, -1);
   if (m.weights_.cols() < 1) throw r.error("weights", "expected at least one output");
-  const common::JsonReader samples = r.object("samples");
-  m.samples_x_ = readMatrix(samples, "inputs", -1, d);
-  m.samples_y_ = readMatrix(samples, "targets", m.samples_x_.rows(), m.weights_.cols());
-  samples.finish();
+  if (m.config_.keep_samples) {
+    const common::JsonReader samples = r.object("samples");
+    m.samples_x_ = readMatrix(samples, "inputs", -1, d);
+    m.samples_y_ = readMatrix(samples, "targets", m.samples_x_.rows(), m.weights_.cols());
+    samples.finish();
+  } else {
+    if (r.has("samples")) throw r.error("samples", "present, but config.keep_samples is false");
+    m.samples_x_.resize(0, d);
+    m.samples_y_.resize(0, m.weights_.cols());
+  }
+  if (version == 1) {
+    m.samples_ = m.samples_x_.rows();
+  } else {
+    m.samples_ = r.integerInRange("samples_seen", 1, std::numeric_limits<long long>::max());
+    if (m.config_.keep_samples && m.samples_ != m.samples_x_.rows())
+      throw r.error("samples_seen", "expected " + std::to_string(m.samples_x_.rows()) + " (the stored samples)");
+  }
   m.fitted_ = true;
   if (m.config_.update == UpdateMethod::greville) {
-    const Eigen::MatrixXd pinv = readMatrix(r, "pseudo_inverse", k, m.samples_x_.rows());
-    m.greville_ = GrevilleState(m.features(m.samples_x_), pinv);
+    if (version == 1) {
+      const Eigen::MatrixXd pinv = readMatrix(r, "pseudo_inverse", k, m.samples_x_.rows());
+      m.greville_ = GrevilleState::fromPseudoInverse(m.features(m.samples_x_), pinv);
+    } else {
+      m.greville_ = GrevilleState(readMatrix(r, "row_projector", k, k), readMatrix(r, "pinv_gram", k, k));
+    }
   } else {
     m.ridge_ = RecursiveRidge(readMatrix(r, "inverse_gram", k, k));
   }

@@ -42,7 +42,7 @@ class BroadLearningSystem {
   /// Incremental learning of new samples by Config::update (see greville.hpp and recursive_ridge.hpp).
   UpdateSummary addSamples(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y);
   /// Adds a new group of m enhancement nodes (the original BLS's second incremental form), updating the
-  /// output weights exactly over all samples seen so far.
+  /// output weights exactly over all samples seen so far. Needs Config::keep_samples (std::logic_error otherwise).
   UpdateSummary addEnhancementNodes(int m);
 
   /// Writes the model as JSON of kind "bls_model" (atomically). Doubles round-trip exactly.
@@ -61,14 +61,14 @@ class BroadLearningSystem {
   Eigen::Index outputs() const { return weights_.cols(); }
   Eigen::Index featureNodes() const;
   Eigen::Index nodes() const;  ///< k = feature nodes + enhancement nodes
-  Eigen::Index samples() const { return samples_x_.rows(); }
+  Eigen::Index samples() const { return samples_; }  ///< samples learned so far (kept or not)
   const Eigen::MatrixXd& weights() const { return weights_; }  ///< k x q
-  /// Every sample learned so far (inputs and targets), in order.
+  /// Every sample learned so far (inputs and targets), in order; empty unless Config::keep_samples.
   const Eigen::MatrixXd& sampleInputs() const { return samples_x_; }
   const Eigen::MatrixXd& sampleTargets() const { return samples_y_; }
-  /// greville only: the stored A and its maintained pseudo-inverse A+.
-  Eigen::MatrixXd trainingMatrix() const { return greville_.matrix(); }
-  Eigen::MatrixXd pseudoInverse() const { return greville_.pseudoInverse(); }
+  /// greville only: P = A+ A and G = A+ A+^T of the maintained pseudo-inverse (see greville.hpp).
+  Eigen::MatrixXd rowProjector() const { return greville_.rowProjector(); }
+  Eigen::MatrixXd pinvGram() const { return greville_.pinvGram(); }
   /// recursive_ridge only: P = (A^T A + lambda I)^-1.
   Eigen::MatrixXd inverseGram() const { return ridge_.inverseGram(); }
 
@@ -96,7 +96,8 @@ class BroadLearningSystem {
   std::vector<FeatureWindow> windows_;
   std::vector<EnhancementGroup> groups_;
   Eigen::MatrixXd weights_;    ///< k x q
-  Eigen::MatrixXd samples_x_;  ///< every sample's inputs (needed to add enhancement nodes later)
+  Eigen::Index samples_ = 0;
+  Eigen::MatrixXd samples_x_;  ///< keep_samples: every sample's inputs (needed to add enhancement nodes later)
   Eigen::MatrixXd samples_y_;
   GrevilleState greville_;     ///< update == greville
   RecursiveRidge ridge_;       ///< update == recursive_ridge

@@ -46,6 +46,9 @@ struct Config {
   /// Greville branch choice: a new row a is "in the row space" of A when |a - a A+ A| <= tol |a|;
   /// the same relative threshold ranks the initial pseudo-inverse (complete orthogonal decomposition).
   double rank_tolerance = 1e-8;
+  /// Keep every sample's inputs and targets (N x (d + q) doubles). Only addEnhancementNodes() needs them: new
+  /// nodes are evaluated on every sample seen. Off, the model's memory does not grow with the samples.
+  bool keep_samples = false;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

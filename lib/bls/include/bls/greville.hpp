@@ -9,46 +9,57 @@
 //   b   = A+ d / (1 + d^T d)                  otherwise             eq. 19, second branch (note the plus sign)
 //   A'+ = [A+ - b d^T | b]
 //   W'  = W + b (y - a W)                                           eq. 20
+// Nothing here needs A+ itself, only k x k products of it: with the row-space projector P = A+ A and
+// G = A+ A+^T = (A^T A)+,
+//   d^T A = a P,   A+ d = G a^T,   d^T d = a G a^T,
+// so c = a (I - P), the second branch is b = G a^T / (1 + a G a^T), and from A'+ above
+//   P' = P + c^T c / (c c^T)                       first branch only (the row space grows by the direction c)
+//   G' = G - b a G - G a^T b^T + (1 + a G a^T) b b^T   both branches (second: G' = G - G a^T a G / (1 + a G a^T))
+// The state is O(k^2) whatever the number of rows, and a row costs O(k^2).
+// In the second branch the row is treated as its projection a P onto the row space (the part below the
+// tolerance is dropped, as the branch choice intends), so P stays an orthogonal projector and A+ stays the exact
+// pseudo-inverse of the matrix of projected rows (tests/tasks/bls_policy_test.cpp checks this against a batch solve).
 // Blocks of rows are folded in one row at a time: the block form B = C+ of eq. 19 is only exact when C has
 // full row rank or is zero, and a block mixing new and old directions has neither.
 #include <Eigen/Core>
 
 namespace bls {
 
-/// A, A+ and the number of rows used, stored column-per-row (A^T and A+ are both k x capacity) so that
-/// appending a row writes one contiguous column and never reallocates until the capacity doubles.
+/// P = A+ A and G = A+ A+^T of the rows folded in so far (k x k each, symmetric, lower triangles stored).
 class GrevilleState {
  public:
   GrevilleState() = default;
-  /// Starts from A (N x k) and its pseudo-inverse (k x N).
-  GrevilleState(const Eigen::MatrixXd& A, const Eigen::MatrixXd& A_pinv);
+  /// No rows yet: P = G = 0 (k x k).
+  explicit GrevilleState(Eigen::Index k);
+  /// From stored P and G (k x k; only the lower triangles are read).
+  GrevilleState(Eigen::MatrixXd P, Eigen::MatrixXd G);
+  /// From A (N x k) and its pseudo-inverse (k x N).
+  static GrevilleState fromPseudoInverse(const Eigen::MatrixXd& A, const Eigen::MatrixXd& A_pinv);
 
-  Eigen::Index rows() const { return rows_; }
-  Eigen::Index cols() const { return a_t_.rows(); }
-  /// A (N x k) and A+ (k x N) as dense copies, for inspection and tests.
-  Eigen::MatrixXd matrix() const { return a_t_.leftCols(rows_).transpose(); }
-  Eigen::MatrixXd pseudoInverse() const { return pinv_.leftCols(rows_); }
+  Eigen::Index cols() const { return p_.rows(); }
+  /// P = A+ A and G = A+ A+^T as full symmetric matrices.
+  Eigen::MatrixXd rowProjector() const;
+  Eigen::MatrixXd pinvGram() const;
 
-  /// Appends the row a (given as a k-vector) and updates A+ and W (k x q) for the target row y (q-vector).
-  /// Returns true if the first branch (a new direction) was taken.
+  /// Appends the row a (given as a k-vector) and updates W (k x q) for the target row y (q-vector).
+  /// Returns true if the first branch (a new direction) was taken. Allocation-free after the first call.
   bool appendRow(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::RowVectorXd>& y,
                  Eigen::MatrixXd& W, double tol);
 
-  /// Appends the column h (N-vector) to A and updates A+ and W (a new zero-initialized row of W is filled):
-  ///   d = A+ h, c = h - A d, b^T = c+ if |c| > tol |h| else d^T A+ / (1 + d^T d),
-  ///   A'+ = [A+ - d b^T; b^T], W' = [W - d b^T Y; b^T Y].  Y is N x q (the stored targets).
-  /// Returns true if the first branch was taken.
-  bool appendColumn(const Eigen::Ref<const Eigen::VectorXd>& h, const Eigen::MatrixXd& Y, Eigen::MatrixXd& W,
-                    double tol);
-
  private:
-  void reserveRows(Eigen::Index needed);
-
-  Eigen::MatrixXd a_t_;   ///< k x capacity; columns [0, rows_) are A^T
-  Eigen::MatrixXd pinv_;  ///< k x capacity; columns [0, rows_) are A+
-  Eigen::Index rows_ = 0;
-  Eigen::VectorXd d_, c_, b_, e_;  ///< workspaces, sized once per shape
+  Eigen::MatrixXd p_;  ///< lower triangle valid
+  Eigen::MatrixXd g_;  ///< lower triangle valid
+  Eigen::VectorXd c_, e_, ga_, b_;  ///< workspaces, sized once per shape
+  Eigen::RowVectorXd residual_;
 };
+
+/// Greville's column update on explicit A (N x k) and A+ (k x N): appends the column h (N-vector) to A and
+/// updates A+ and W (a new row of W is filled) for the targets Y (N x q):
+///   d = A+ h, c = h - A d, b^T = c+ if |c| > tol |h| else d^T A+ / (1 + d^T d),
+///   A'+ = [A+ - d b^T; b^T], W' = [W - d b^T Y; b^T Y].
+/// Returns true if the first branch was taken. New columns need every sample's row, so this works on A itself.
+bool appendColumn(Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv, const Eigen::Ref<const Eigen::VectorXd>& h,
+                  const Eigen::MatrixXd& Y, Eigen::MatrixXd& W, double tol);
 
 /// Moore-Penrose pseudo-inverse by complete orthogonal decomposition; pivots below tol * (largest) count as 0.
 Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& A, double tol);
