@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "peg_press.hpp"
 #include "sim/probe.hpp"
 #include "sim/world.hpp"
 
@@ -14,35 +15,6 @@ namespace {
 sim::WorldSpec pegRing() {
   const char* variant = std::getenv("SKILL_BENCH_WORLD");
   return sim::loadWorldSpec(variant ? variant : std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json");
-}
-
-// The task's decision press (lib/tasks/src/peg_ring/context.cpp): descend from 3 mm above the ring
-// top at `offset_m` until |f| > 3 N, then hold the set point press_force / k_z below the tip.
-// Returns the number of steps taken; the world is left pressing.
-long long guardedPress(sim::World& world, double offset_m, double press_force_n, long long settle_steps) {
-  const sim::WorldSpec& spec = world.spec();
-  Eigen::Isometry3d flange = world.groundTruth().ring_pose;
-  const Eigen::Vector3d tip = world.flangeToToolTip().translation();
-  flange.translation() += Eigen::Vector3d(offset_m, 0, 0.003) - tip;
-  world.resetFlange(flange);
-  Eigen::Isometry3d target = flange;
-  long long steps = 0, contact = -1;
-  while (contact < 0 || steps - contact < settle_steps) {
-    if (contact < 0) {
-      target.translation().z() -= 0.08 * spec.dt_s;  // the insert skill's mean speed
-      world.commandFlangePose(target);
-    }
-    world.step();
-    ++steps;
-    if (contact < 0 && world.sensorWrench().head<3>().norm() > 3.0) {
-      contact = steps;
-      target.translation().z() =
-          world.toolTipPose().translation().z() - tip.z() - press_force_n / spec.impedance.stiffness_n_per_m.z();
-      world.commandFlangePose(target);
-    }
-    if (steps > 2000) break;  // never reached: the benchmark reports in_contact = 0
-  }
-  return steps;
 }
 
 void stepRate(benchmark::State& state, sim::World& world) {
@@ -56,7 +28,7 @@ void stepRate(benchmark::State& state, sim::World& world) {
 // Args: offset (µm), press force (N). 3000 µm lands on the ring top; 500 µm goes in and presses on the table.
 void BM_PegPressed(benchmark::State& state) {
   sim::World world(pegRing(), 1);
-  guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
+  bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
   stepRate(state, world);
 }
 
@@ -67,7 +39,7 @@ void BM_ArmPegPressed(benchmark::State& state) {
   sim::World world(sim::loadWorldSpec(variant ? variant : std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json",
                                       {"robot=robots/cobot6.json"}),
                    1);
-  guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
+  bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
   stepRate(state, world);
 }
 
@@ -102,7 +74,7 @@ void BM_TaskAttempt(benchmark::State& state) {
   long long steps = 0;
   for (auto _ : state) {
     sim::World world(spec, 1);
-    steps += guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), 6.0, 100);
+    steps += bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), 6.0, 100);
   }
   state.counters["steps_per_attempt"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
