@@ -3,6 +3,7 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <cmath>
+#include <vector>
 
 #include "bullet_convert.hpp"
 
@@ -37,6 +38,35 @@ std::vector<double> sectorPoints(const RingSpec& ring, double a0, double a1) {
   return pts;
 }
 
+// The hull of every sector, shrunk by the margin, for one ring geometry. A batch builds a fresh world for
+// every trial from the same ring, and the hulls (btConvexHullComputer, the larger part of a world's build)
+// come out the same each time; this keeps the last geometry's, per thread.
+struct SectorHulls {
+  double inner_diameter_m = -1, outer_diameter_m = -1, height_m = -1, chamfer_m = -1, margin_m = -1;
+  int pieces = -1;
+  std::vector<std::vector<btVector3>> vertices;
+
+  bool matches(const RingSpec& ring, double margin) const {
+    return ring.inner_diameter_m == inner_diameter_m && ring.outer_diameter_m == outer_diameter_m &&
+           ring.height_m == height_m && ring.chamfer_m == chamfer_m && ring.pieces == pieces && margin == margin_m;
+  }
+};
+
+const SectorHulls& sectorHulls(const RingSpec& ring, double margin_m) {
+  thread_local SectorHulls cache;
+  if (cache.matches(ring, margin_m)) return cache;
+  cache = SectorHulls{ring.inner_diameter_m, ring.outer_diameter_m, ring.height_m, ring.chamfer_m, margin_m,
+                      ring.pieces, {}};
+  const double sector = 2.0 * kPi / ring.pieces;
+  for (int i = 0; i < ring.pieces; ++i) {
+    const auto pts = sectorPoints(ring, i * sector, (i + 1) * sector);
+    btConvexHullComputer hull;
+    hull.compute(pts.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(pts.size() / 3), margin_m, 0);
+    cache.vertices.emplace_back(&hull.vertices[0], &hull.vertices[0] + hull.vertices.size());
+  }
+  return cache;
+}
+
 }  // namespace
 
 btBoxShape* makeBox(const Eigen::Vector3d& size_m, double margin_m, ShapeStore& store) {
@@ -49,13 +79,10 @@ btBoxShape* makeBox(const Eigen::Vector3d& size_m, double margin_m, ShapeStore& 
 RingShape makeRingShape(const RingSpec& ring, double margin_m, ShapeStore& store) {
   auto* staging = store.make<btCompoundShape>(true, ring.pieces + ring.feet);
   std::vector<btScalar> masses;
-  const double sector = 2.0 * kPi / ring.pieces;
+  const SectorHulls& hulls = sectorHulls(ring, margin_m);
   for (int i = 0; i < ring.pieces; ++i) {
-    const auto pts = sectorPoints(ring, i * sector, (i + 1) * sector);
-    btConvexHullComputer hull;
-    hull.compute(pts.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(pts.size() / 3), margin_m, 0);
     auto* piece = store.make<btConvexHullShape>();
-    for (int v = 0; v < hull.vertices.size(); ++v) piece->addPoint(hull.vertices[v], false);
+    for (const btVector3& v : hulls.vertices[static_cast<std::size_t>(i)]) piece->addPoint(v, false);
     // Margin first: the cached bounding box includes it, and Bullet's default (4 cm) would make every
     // piece's box overlap the table and the peg.
     piece->setMargin(margin_m);

@@ -65,7 +65,12 @@ btRigidBody* World::Impl::addBody(btCollisionShape* shape, double mass_kg, const
 }
 
 void World::Impl::build() {
-  config = std::make_unique<btDefaultCollisionConfiguration>();
+  // Bullet's default pools hold 4096 manifolds and 4096 algorithms (~5 MB written at every build); a scene
+  // here has a few dozen. Past the pool Bullet allocates each one on the heap, so the size changes no result.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = 256;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  config = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<detail::ContactLawSolver>(spec.contact, materialTable(spec, material_names));
