@@ -158,3 +158,44 @@ TEST_CASE("greville column updates match the pseudo-inverse of the widened matri
   all_y << Y, extra_y;
   checkState(g, all, all_y, 1e-10);
 }
+
+TEST_CASE("greville on P and G is the explicit A, A+ recursion, also for rows it takes as in span by tolerance") {
+  // The reference keeps A and A+ and applies eq. 17-20 literally (with the same re-projection). A coarse
+  // tolerance puts rows with a sizeable c on the second branch, where P = A+ A stops being a projector: the
+  // k x k state must still follow the explicit recursion row for row.
+  common::Random rng(26);
+  for (const double tol : {1e-8, 0.05, 0.3}) {
+    const Eigen::Index k = 12, n = 40;
+    const Eigen::MatrixXd basis = bls_test::gaussian(6, k, rng);
+    Eigen::MatrixXd A(0, k), A_pinv(k, 0);
+    Eigen::MatrixXd W_ref = Eigen::MatrixXd::Zero(k, 2);
+    Grown g{bls::GrevilleState(k), Eigen::MatrixXd::Zero(k, 2), 0};
+    for (Eigen::Index i = 0; i < n; ++i) {
+      // Mostly near the span of a 6-D basis, so that c is small but not zero.
+      const Eigen::VectorXd a =
+          (bls_test::gaussian(1, 6, rng) * basis + 0.1 * rng.uniform() * bls_test::gaussian(1, k, rng)).transpose();
+      const Eigen::RowVectorXd y = bls_test::gaussian(1, 2, rng);
+      Eigen::VectorXd d = A_pinv.transpose() * a;
+      Eigen::VectorXd c = a - A.transpose() * d;
+      if (c.squaredNorm() < 0.25 * a.squaredNorm() && A.rows() > 0) {
+        const Eigen::VectorXd e = A_pinv.transpose() * c;
+        d += e;
+        c -= A.transpose() * e;
+      }
+      const bool new_direction = c.squaredNorm() > tol * tol * a.squaredNorm();
+      const Eigen::VectorXd b = new_direction ? Eigen::VectorXd(c / c.squaredNorm())
+                                              : Eigen::VectorXd(A_pinv * d / (1.0 + d.squaredNorm()));
+      A_pinv -= b * d.transpose();
+      A_pinv.conservativeResize(Eigen::NoChange, A_pinv.cols() + 1);
+      A_pinv.col(A_pinv.cols() - 1) = b;
+      A.conservativeResize(A.rows() + 1, Eigen::NoChange);
+      A.row(A.rows() - 1) = a.transpose();
+      W_ref += b * (y - a.transpose() * W_ref);
+      INFO("tol " << tol << " row " << i);
+      CHECK(g.state.appendRow(a, y, g.W, tol) == new_direction);
+      CHECK((g.W - W_ref).norm() <= 1e-10 * std::max(1.0, W_ref.norm()));
+    }
+    CHECK((g.state.rowProjector() - A_pinv * A).norm() <= 1e-10 * (A_pinv * A).norm());
+    CHECK(bls_test::relativeError(g.state.pinvGram(), A_pinv * A_pinv.transpose()) <= 1e-10);
+  }
+}

@@ -24,10 +24,7 @@ GrevilleState GrevilleState::fromPseudoInverse(const Eigen::MatrixXd& A, const E
   return s;
 }
 
-Eigen::MatrixXd GrevilleState::rowProjector() const {
-  Eigen::MatrixXd full = p_.selfadjointView<Eigen::Lower>();
-  return full;
-}
+Eigen::MatrixXd GrevilleState::rowProjector() const { return p_; }
 
 Eigen::MatrixXd GrevilleState::pinvGram() const {
   Eigen::MatrixXd full = g_.selfadjointView<Eigen::Lower>();
@@ -39,19 +36,20 @@ bool GrevilleState::appendRow(const Eigen::Ref<const Eigen::VectorXd>& a,
   const Eigen::Index k = cols();
   if (a.size() != k || W.rows() != k || y.size() != W.cols())
     throw std::invalid_argument("GrevilleState::appendRow: shape mismatch");
-  const auto P = p_.selfadjointView<Eigen::Lower>();
   const auto G = g_.selfadjointView<Eigen::Lower>();
   c_ = a;
-  c_.noalias() -= P * a;  // c = a (I - P)              (eq. 18)
+  c_.noalias() -= p_.transpose() * a;  // c = a - a P = a - d^T A        (eq. 18)
+  a_d_ = a;                            // the row whose a A+ is d^T
   if (c_.squaredNorm() < 0.25 * a.squaredNorm()) {
     // Heavy cancellation leaves c with rounding components inside the row space, which the c+ branch would
-    // amplify by 1/|c|. One re-projection ("twice is enough", as in Gram-Schmidt) removes them; in exact
-    // arithmetic it changes nothing (c P = 0).
-    e_.noalias() = P * c_;
+    // amplify by 1/|c|. One re-projection ("twice is enough", as in Gram-Schmidt) removes them: d += A+^T c,
+    // c -= c P. In exact arithmetic it changes nothing (c A+ = 0).
+    a_d_ += c_;
+    e_.noalias() = p_.transpose() * c_;
     c_ -= e_;
   }
-  ga_.noalias() = G * a;                  // G a^T = A+ d
-  const double s = 1.0 + a.dot(ga_);      // 1 + a G a^T = 1 + d^T d
+  ga_.noalias() = G * a_d_;               // A+ d = G (a_d)^T
+  const double s = 1.0 + a_d_.dot(ga_);   // 1 + d^T d
   const double c_norm2 = c_.squaredNorm();
   const bool new_direction = c_norm2 > tol * tol * a.squaredNorm();
   if (new_direction) {
@@ -59,18 +57,18 @@ bool GrevilleState::appendRow(const Eigen::Ref<const Eigen::VectorXd>& a,
   } else {
     b_ = ga_ / s;                         // b = A+ d / (1 + d^T d)      (eq. 19, c = 0)
   }
-  // W' = W + b (y - a W)   (eq. 20), before G changes
+  // W' = W + b (y - a W)   (eq. 20)
   residual_.noalias() = a.transpose() * W;
   residual_ = y - residual_;
   W.noalias() += b_ * residual_;
+  // A'+ = [A+ - b d^T | b] gives G' = G - b g^T - g b^T + s b b^T (g = A+ d) and A'+ A' = P + b c.
   if (new_direction) {
-    // G' = G - b g^T - g b^T + s b b^T with g = G a^T
     g_.selfadjointView<Eigen::Lower>().rankUpdate(b_, ga_, -1.0);
     g_.selfadjointView<Eigen::Lower>().rankUpdate(b_, s);
-    p_.selfadjointView<Eigen::Lower>().rankUpdate(c_, 1.0 / c_norm2);
   } else {
-    g_.selfadjointView<Eigen::Lower>().rankUpdate(ga_, -1.0 / s);  // G' = G - g g^T / s
+    g_.selfadjointView<Eigen::Lower>().rankUpdate(ga_, -1.0 / s);  // the same with b = g / s
   }
+  p_.noalias() += b_ * c_.transpose();
   return new_direction;
 }
 

@@ -9,35 +9,34 @@
 //   b   = A+ d / (1 + d^T d)                  otherwise             eq. 19, second branch (note the plus sign)
 //   A'+ = [A+ - b d^T | b]
 //   W'  = W + b (y - a W)                                           eq. 20
-// Nothing here needs A+ itself, only k x k products of it: with the row-space projector P = A+ A and
-// G = A+ A+^T = (A^T A)+,
+// Nothing here needs A or A+ themselves, only k x k products: with P = A+ A and G = A+ A+^T,
 //   d^T A = a P,   A+ d = G a^T,   d^T d = a G a^T,
-// so c = a (I - P), the second branch is b = G a^T / (1 + a G a^T), and from A'+ above
-//   P' = P + c^T c / (c c^T)                       first branch only (the row space grows by the direction c)
-//   G' = G - b a G - G a^T b^T + (1 + a G a^T) b b^T   both branches (second: G' = G - G a^T a G / (1 + a G a^T))
-// The state is O(k^2) whatever the number of rows, and a row costs O(k^2).
-// In the second branch the row is treated as its projection a P onto the row space (the part below the
-// tolerance is dropped, as the branch choice intends), so P stays an orthogonal projector and A+ stays the exact
-// pseudo-inverse of the matrix of projected rows (tests/tasks/bls_policy_test.cpp checks this against a batch solve).
+// so c = a - a P, the second branch is b = G a^T / (1 + a G a^T), and from A'+ above (A' = [A; a])
+//   P' = A'+ A' = P + b c
+//   G' = A'+ A'+^T = G - b a G - G a^T b^T + (1 + a G a^T) b b^T   (second branch: G - G a^T a G / (1 + a G a^T))
+// in both branches. The state is O(k^2) whatever the number of rows, and a row costs O(k^2). This is the
+// A, A+ recursion itself, rewritten: in exact arithmetic it gives the same W row for row. In particular a
+// second-branch row with a small nonzero c (below the tolerance) is kept as given in A, so P is A+ A with A
+// unprojected: symmetric and a projector only while every such c is 0 (tests/tasks/bls_policy_test.cpp).
 // Blocks of rows are folded in one row at a time: the block form B = C+ of eq. 19 is only exact when C has
 // full row rank or is zero, and a block mixing new and old directions has neither.
 #include <Eigen/Core>
 
 namespace bls {
 
-/// P = A+ A and G = A+ A+^T of the rows folded in so far (k x k each, symmetric, lower triangles stored).
+/// P = A+ A (k x k, full) and G = A+ A+^T (k x k, symmetric, lower triangle stored) of the rows so far.
 class GrevilleState {
  public:
   GrevilleState() = default;
   /// No rows yet: P = G = 0 (k x k).
   explicit GrevilleState(Eigen::Index k);
-  /// From stored P and G (k x k; only the lower triangles are read).
+  /// From stored P and G (k x k; only G's lower triangle is read).
   GrevilleState(Eigen::MatrixXd P, Eigen::MatrixXd G);
   /// From A (N x k) and its pseudo-inverse (k x N).
   static GrevilleState fromPseudoInverse(const Eigen::MatrixXd& A, const Eigen::MatrixXd& A_pinv);
 
   Eigen::Index cols() const { return p_.rows(); }
-  /// P = A+ A and G = A+ A+^T as full symmetric matrices.
+  /// P = A+ A and G = A+ A+^T as full matrices.
   Eigen::MatrixXd rowProjector() const;
   Eigen::MatrixXd pinvGram() const;
 
@@ -47,9 +46,9 @@ class GrevilleState {
                  Eigen::MatrixXd& W, double tol);
 
  private:
-  Eigen::MatrixXd p_;  ///< lower triangle valid
+  Eigen::MatrixXd p_;  ///< full
   Eigen::MatrixXd g_;  ///< lower triangle valid
-  Eigen::VectorXd c_, e_, ga_, b_;  ///< workspaces, sized once per shape
+  Eigen::VectorXd c_, a_d_, e_, ga_, b_;  ///< workspaces, sized once per shape
   Eigen::RowVectorXd residual_;
 };
 
