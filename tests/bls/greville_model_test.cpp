@@ -46,7 +46,7 @@ TEST_CASE("greville with lambda to zero equals the batch pseudo-inverse solution
     CHECK(s.new_directions == (wide ? n - n0 : 0));  // wide: every row is new; tall: none is
     const Eigen::MatrixXd A = model.features(data.X.topRows(n));
     const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
-    CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-8);  // P = A+ A
+    CHECK(bls_test::relativeError(model.pinvTimesA(), pinv * A) <= 1e-8);  // P = A+ A
     const Eigen::MatrixXd W_pinv = minimumNormSolution(A, data.Y.topRows(n));
     CHECK(bls_test::relativeError(model.weights(), W_pinv) <= 1e-6);
     if (wide) CHECK((A * model.weights() - data.Y.topRows(n)).cwiseAbs().maxCoeff() <= 1e-8);  // interpolates
@@ -93,8 +93,8 @@ TEST_CASE("greville new enhancement nodes keep the pseudo-inverse exact") {
   const Eigen::MatrixXd A = model.features(data.X);
   const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
   INFO("kappa " << [&] { Eigen::JacobiSVD<Eigen::MatrixXd> svd(A); return svd.singularValues()(0) / svd.singularValues().tail(1)(0); }()
-       << " projector gap " << bls_test::relativeError(model.rowProjector(), pinv * A));
-  CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-7);
+       << " projector gap " << bls_test::relativeError(model.pinvTimesA(), pinv * A));
+  CHECK(bls_test::relativeError(model.pinvTimesA(), pinv * A) <= 1e-7);
   CHECK(bls_test::relativeError(model.pinvGram(), pinv * pinv.transpose()) <= 1e-6);
   CHECK(bls_test::relativeError(model.weights(), minimumNormSolution(A, data.Y)) <= 1e-6);
 }
@@ -123,7 +123,7 @@ TEST_CASE("duplicated new samples keep both update methods finite and the pseudo
     if (update == bls::UpdateMethod::greville) {
       CHECK(model.pinvGram().allFinite());
       const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
-      CHECK(bls_test::relativeError(model.rowProjector(), pinv * A) <= 1e-8);
+      CHECK(bls_test::relativeError(model.pinvTimesA(), pinv * A) <= 1e-8);
     } else {
       CHECK(bls_test::relativeError(model.weights(), ridge(A, Yall, 1e-2)) <= 1e-9);
     }

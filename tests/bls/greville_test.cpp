@@ -43,7 +43,7 @@ Eigen::Index codRank(const Eigen::MatrixXd& A) {
 void checkState(const Grown& g, const Eigen::MatrixXd& A, const Eigen::MatrixXd& Y, double tol) {
   const Eigen::MatrixXd pinv = codPinv(A);
   CHECK(bls_test::relativeError(g.W, pinv * Y) <= tol);
-  CHECK((g.state.rowProjector() - pinv * A).norm() <= tol * std::max(1.0, (pinv * A).norm()));
+  CHECK((g.state.pinvTimesA() - pinv * A).norm() <= tol * std::max(1.0, (pinv * A).norm()));
   CHECK(bls_test::relativeError(g.state.pinvGram(), pinv * pinv.transpose()) <= tol);
 }
 
@@ -195,7 +195,7 @@ TEST_CASE("greville on P and G is the explicit A, A+ recursion, also for rows it
       CHECK(g.state.appendRow(a, y, g.W, tol) == new_direction);
       CHECK((g.W - W_ref).norm() <= 1e-10 * std::max(1.0, W_ref.norm()));
     }
-    CHECK((g.state.rowProjector() - A_pinv * A).norm() <= 1e-10 * (A_pinv * A).norm());
+    CHECK((g.state.pinvTimesA() - A_pinv * A).norm() <= 1e-10 * (A_pinv * A).norm());
     CHECK(bls_test::relativeError(g.state.pinvGram(), A_pinv * A_pinv.transpose()) <= 1e-10);
   }
 }

@@ -38,7 +38,7 @@ TEST_CASE("the training-time A is reproduced exactly from the stored model") {
   model.save(dir.file("m.json"));
   const auto loaded = bls::BroadLearningSystem::load(dir.file("m.json"));
   CHECK(loaded.sampleInputs() == data.X);
-  CHECK(loaded.rowProjector() == model.rowProjector());
+  CHECK(loaded.pinvTimesA() == model.pinvTimesA());
   CHECK(loaded.pinvGram() == model.pinvGram());
   // A single sample's features do not depend on the batch it is evaluated in.
   CHECK(model.features(data.X.row(7)) == model.features(data.X).row(7));
@@ -173,7 +173,7 @@ TEST_CASE("a version 1 greville model file (every sample and A+) is still read")
   v1["format_version"] = 1;
   v1["config"].erase("keep_samples");
   v1.erase("samples_seen");
-  v1.erase("row_projector");
+  v1.erase("pinv_times_a");
   v1.erase("pinv_gram");
   const Eigen::MatrixXd A = model.features(data.X.topRows(40));
   const Eigen::MatrixXd pinv = bls::pseudoInverse(A, 1e-12);
@@ -188,7 +188,7 @@ TEST_CASE("a version 1 greville model file (every sample and A+) is still read")
   CHECK(loaded.config().keep_samples);
   CHECK(loaded.samples() == 40);
   CHECK(loaded.predict(data.X) == model.predict(data.X));
-  CHECK(bls_test::relativeError(loaded.rowProjector(), pinv * A) <= 1e-12);
+  CHECK(bls_test::relativeError(loaded.pinvTimesA(), pinv * A) <= 1e-12);
   CHECK(bls_test::relativeError(loaded.pinvGram(), pinv * pinv.transpose()) <= 1e-12);
   loaded.addEnhancementNodes(2);  // the samples came along: the model can still grow
   CHECK(loaded.nodes() == model.nodes() + 2);

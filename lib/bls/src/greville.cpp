@@ -24,7 +24,7 @@ GrevilleState GrevilleState::fromPseudoInverse(const Eigen::MatrixXd& A, const E
   return s;
 }
 
-Eigen::MatrixXd GrevilleState::rowProjector() const { return p_; }
+Eigen::MatrixXd GrevilleState::pinvTimesA() const { return p_; }
 
 Eigen::MatrixXd GrevilleState::pinvGram() const {
   Eigen::MatrixXd full = g_.selfadjointView<Eigen::Lower>();

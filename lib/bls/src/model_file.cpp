@@ -78,7 +78,7 @@ common::Json BroadLearningSystem::toJson() const {
   if (config_.keep_samples)
     doc["samples"] = {{"inputs", matrixToJson(samples_x_)}, {"targets", matrixToJson(samples_y_)}};
   if (config_.update == UpdateMethod::greville) {
-    doc["row_projector"] = matrixToJson(greville_.rowProjector());
+    doc["pinv_times_a"] = matrixToJson(greville_.pinvTimesA());
     doc["pinv_gram"] = matrixToJson(greville_.pinvGram());
   } else
     doc["inverse_gram"] = matrixToJson(ridge_.inverseGram());
@@ -169,7 +169,7 @@ BroadLearningSystem BroadLearningSystem::fromJson(const common::Json& document, 
       const Eigen::MatrixXd pinv = readMatrix(r, "pseudo_inverse", k, m.samples_x_.rows());
       m.greville_ = GrevilleState::fromPseudoInverse(m.features(m.samples_x_), pinv);
     } else {
-      m.greville_ = GrevilleState(readMatrix(r, "row_projector", k, k), readMatrix(r, "pinv_gram", k, k));
+      m.greville_ = GrevilleState(readMatrix(r, "pinv_times_a", k, k), readMatrix(r, "pinv_gram", k, k));
     }
   } else {
     m.ridge_ = RecursiveRidge(readMatrix(r, "inverse_gram", k, k));

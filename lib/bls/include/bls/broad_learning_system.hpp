@@ -67,7 +67,7 @@ class BroadLearningSystem {
   const Eigen::MatrixXd& sampleInputs() const { return samples_x_; }
   const Eigen::MatrixXd& sampleTargets() const { return samples_y_; }
   /// greville only: P = A+ A and G = A+ A+^T of the maintained pseudo-inverse (see greville.hpp).
-  Eigen::MatrixXd rowProjector() const { return greville_.rowProjector(); }
+  Eigen::MatrixXd pinvTimesA() const { return greville_.pinvTimesA(); }
   Eigen::MatrixXd pinvGram() const { return greville_.pinvGram(); }
   /// recursive_ridge only: P = (A^T A + lambda I)^-1.
   Eigen::MatrixXd inverseGram() const { return ridge_.inverseGram(); }

@@ -37,7 +37,7 @@ class GrevilleState {
 
   Eigen::Index cols() const { return p_.rows(); }
   /// P = A+ A and G = A+ A+^T as full matrices.
-  Eigen::MatrixXd rowProjector() const;
+  Eigen::MatrixXd pinvTimesA() const;
   Eigen::MatrixXd pinvGram() const;
 
   /// Appends the row a (given as a k-vector) and updates W (k x q) for the target row y (q-vector).
