@@ -150,8 +150,8 @@ static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directio
   // here), is off the batch solve by 6e-4 (Penrose residual; measured). With coarser tolerances the admitted
   // directions keep kappa(A~) moderate and the recursion must agree with the batch solve to within
   // 100 eps kappa(A~)^2. (Between them, at 3e-3 or 1e-4, it is off by ~0.1: the recursion stores a, not
-  // a P, for second-branch rows, so its later c = a - d^T A is taken against a matrix that differs from A~
-  // by those rows' c; exact only while such c are 0 or no later row adds a direction.)
+  // a P, for second-branch rows, so its later c = a - a P is taken against P = A+ A of a matrix that differs
+  // from A~ by those rows' c; exact only while such c are 0 or no later row adds a direction.)
   const auto experiment = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json");
   bls::Config config = experiment.policy.bls;
   config.update = bls::UpdateMethod::greville;
@@ -182,9 +182,10 @@ static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directio
   const Eigen::MatrixXd A = model.features(X);
   // The fit's pseudo-inverse is truncated at the same tolerance (complete orthogonal decomposition): A~ starts
   // as the matrix whose exact pseudo-inverse it is, and grows with the batch solve's branch decisions.
-  Eigen::MatrixXd projected = bls::pseudoInverse(model.pseudoInverse(), 1e-12);
+  const Eigen::MatrixXd fit_pinv = bls::pseudoInverse(A.topRows(n_cal), tol);  // what fit() computed
+  Eigen::MatrixXd projected = bls::pseudoInverse(fit_pinv, 1e-12);
   const Eigen::Index initial_rank = Eigen::JacobiSVD<Eigen::MatrixXd>(projected).setThreshold(1e-12).rank();
-  CHECK((model.weights() - model.pseudoInverse() * Y.topRows(n_cal)).norm() <= 1e-12 * model.weights().norm());
+  CHECK((model.weights() - fit_pinv * Y.topRows(n_cal)).norm() <= 1e-12 * model.weights().norm());
   int done = n_cal, new_directions = 0;
   for (const int upto : {n_cal + 20, n_total}) {
     for (; done < upto; ++done) {
@@ -205,14 +206,16 @@ static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directio
     while (rank < sv.size() && sv(rank) > 1e-12 * sv(0)) ++rank;
     const double kappa = sv(0) / sv(rank - 1), bound = 100 * std::numeric_limits<double>::epsilon() * kappa * kappa;
     const Eigen::MatrixXd batch = projected * (bls::pseudoInverse(projected, 1e-12) * Y.topRows(upto));
-    const double penrose = bls_test::penroseResidual(projected, model.pseudoInverse());
+    // The model keeps G = A+ A+^T, not A+: G must be the batch A~+ A~+^T.
+    const Eigen::MatrixXd pinv_projected = bls::pseudoInverse(projected, 1e-12);
+    const Eigen::MatrixXd gram_batch = pinv_projected * pinv_projected.transpose();
+    const double g_gap = (model.pinvGram() - gram_batch).norm() / gram_batch.norm();
     const double gap = (projected * model.weights() - batch).norm() / batch.norm();
     INFO(upto << " rows, " << k << " nodes, rank " << rank << " (initial " << initial_rank << ", " << new_directions << " new directions), kappa "
-              << kappa << "; Penrose residual " << penrose << ", prediction gap to the batch solve " << gap
+              << kappa << "; G gap to the batch " << g_gap << ", prediction gap to the batch solve " << gap
               << ", bound " << bound);
-    CHECK(model.trainingMatrix() == A.topRows(upto));  // A itself is stored unprojected
     CHECK((upto < k ? upto < k : upto > k));
-    CHECK(penrose <= bound);
+    CHECK(g_gap <= bound);
     CHECK(gap <= bound);
     CHECK(bound < 1e-6);  // the check means something only while the data keep kappa moderate
   }
