@@ -15,7 +15,20 @@ endforeach()
 # MuJoCo beside lib/sim on a like scene (bench_sim_mujoco.cpp): only where MuJoCo is installed (an optional
 # development package, Debian's libmujoco-dev; scripts/install-deps --with-mujoco).
 find_package(mujoco QUIET)
+# Debian's package config names /usr/include/libqhull_r, which only libqhull-dev provides: without it the
+# imported target cannot be used, so the comparison is skipped rather than the configure failing.
+set(mujoco_usable ${mujoco_FOUND})
 if(mujoco_FOUND)
+  get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  foreach(dir IN LISTS mujoco_includes)
+    if(NOT EXISTS "${dir}")
+      message(STATUS "bench_sim_mujoco skipped: MuJoCo's CMake package names ${dir}, which is missing "
+                     "(scripts/install-deps --with-mujoco installs it)")
+      set(mujoco_usable FALSE)
+    endif()
+  endforeach()
+endif()
+if(mujoco_usable)
   add_executable(bench_sim_mujoco EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/bench_sim_mujoco.cpp)
   target_link_libraries(bench_sim_mujoco PRIVATE skill::sim mujoco::mujoco benchmark::benchmark_main)
   target_compile_definitions(bench_sim_mujoco PRIVATE SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
