@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Peg-ring assembly, the paper's Fig. 9: one Sequence, two Fallbacks, one Parallel, two Conditions,
-     five Actions. Ticked from the root at the experiment's bt_rate_hz; a failed attempt fails the root and
+     five Actions, and LocateCentre (a no-op unless policy.relabel is located_centre: then guarded moves
+     against the hole's wall locate its centre after a success, for the labels). Ticked from the root at the experiment's bt_rate_hz; a failed attempt fails the root and
      the next tick starts the next attempt at the point the policy predicted. Leaves: lib/tasks/peg_ring/nodes.hpp -->
 <root BTCPP_format="4" main_tree_to_execute="PegRing">
   <BehaviorTree ID="PegRing">
@@ -17,6 +18,7 @@
         <InsertionSucceeded name="insertion_succeeded"/>
         <PredictAndRealign name="predict_and_realign"/>
       </Fallback>
+      <LocateCentre name="locate_centre"/>
       <PlaceAndRetract name="place_and_retract"/>
     </Sequence>
   </BehaviorTree>

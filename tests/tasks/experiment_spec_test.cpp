@@ -141,6 +141,40 @@ TEST_CASE("the sweep axis 'groups' takes objects of whole key paths") {
   CHECK(tasks::specForPoint(source, points[0]).trials.insertions == 4);
 }
 
+TEST_CASE("a 'groups' entry's name labels its group and sets nothing") {
+  test_support::TempDir dir;
+  const auto path = writeExperiment(dir, R"(, "sweep": {"groups": [{"name": "rr", "policy.type": "bls_rr"},
+                                                                  {"policy.type": "random", "trials.insertions": 9}]})");
+  const auto source = tasks::loadExperimentSource(path);
+  const auto points = tasks::expandSweep(tasks::parseExperimentSpec(source).sweep);
+  REQUIRE(points.size() == 2);
+  CHECK(points[0].name == "rr");
+  CHECK(points[0].assignments == std::vector<std::string>{"policy.type=\"bls_rr\""});
+  CHECK(points[1].name == "policy.type=random,trials.insertions=9");  // unnamed: its key=value list
+  CHECK(tasks::specForPoint(source, points[0]).policy.type == tasks::PolicyType::BlsRecursiveRidge);
+}
+
+TEST_CASE("a bad or duplicate group name is an error naming the entry") {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"([{"name": "a", "policy.type": "bls"}, {"name": "a", "policy.type": "random"}])", "groups 0 and 1"},
+      {R"([{"name": "x=y", "policy.type": "bls"}])", "not a group name"},
+      {R"([{"name": "two words", "policy.type": "bls"}])", "not a group name"},
+      {R"([{"name": "", "policy.type": "bls"}])", "not a group name"},
+      {R"([{"name": 3, "policy.type": "bls"}])", "expected a string"},
+      {R"([{"name": "alone"}])", "sets nothing"}};
+  for (const auto& [groups, message] : bad) {
+    INFO(groups);
+    test_support::TempDir dir;
+    const auto path = writeExperiment(dir, R"(, "sweep": {"groups": )" + groups + "}");
+    try {
+      tasks::loadExperimentSpec(path);
+      FAIL("expected an InputError");
+    } catch (const common::InputError& e) {
+      CHECK_THAT(std::string(e.what()), Contains(path) && Contains(message) && Contains("sweep.groups["));
+    }
+  }
+}
+
 TEST_CASE("seed ranges are inclusive and reject nonsense") {
   CHECK(tasks::parseSeedRange("3..5") == std::vector<std::uint64_t>{3, 4, 5});
   CHECK(tasks::parseSeedRange("7") == std::vector<std::uint64_t>{7});

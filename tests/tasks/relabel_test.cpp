@@ -75,3 +75,20 @@ TEST_CASE("an attempt the cell saw disturbed is not learned; its point still cou
   CHECK((s[0].correction_m - (attempts[3].point_m - attempts[0].point_m)).norm() < 1e-15);
   CHECK((s[1].correction_m - (attempts[3].point_m - attempts[2].point_m)).norm() < 1e-15);
 }
+
+TEST_CASE("with a located centre every label points at it, not at the successful point") {
+  common::Random rng(11);
+  for (int n = 1; n < 8; ++n) {
+    std::vector<tasks::peg_ring::AttemptObservation> attempts(static_cast<std::size_t>(n));
+    for (auto& a : attempts) a.point_m = {rng.normal(0.0, 0.003), rng.normal(0.0, 0.003)};
+    const auto paper = relabelAttempts(attempts);
+    attempts.back().located = true;
+    attempts.back().located_centre_m = attempts.back().point_m + Eigen::Vector2d(0.0004, -0.0007);
+    const auto located = relabelAttempts(attempts);
+    REQUIRE(located.size() == paper.size());  // the same samples, other labels
+    for (std::size_t i = 0; i < located.size(); ++i) {
+      CHECK((attempts[i].point_m + located[i].correction_m - attempts.back().located_centre_m).norm() < 1e-15);
+      CHECK((located[i].correction_m - paper[i].correction_m - Eigen::Vector2d(0.0004, -0.0007)).norm() < 1e-15);
+    }
+  }
+}

@@ -36,7 +36,7 @@ TEST_CASE("Task leaves without a task context build but refuse to tick") {
   }
   // Both tasks' leaves are there (peg-ring Fig. 9, wiping).
   for (const char* id : {"AtApproachPose", "MoveToApproach", "Insert", "WatchForce", "InsertionSucceeded",
-                         "PredictAndRealign", "PlaceAndRetract", "TableClean", "PlanStroke", "TransferToStroke",
+                         "PredictAndRealign", "LocateCentre", "PlaceAndRetract", "TableClean", "PlanStroke", "TransferToStroke",
                          "OnTrack", "Wipe", "ReturnToTrack", "LeaveTable"})
     CHECK(leaves.count(id) == 1);
 }

@@ -1,6 +1,7 @@
 #include "tasks/experiment_header.hpp"
 
 #include <filesystem>
+#include <map>
 
 #include "common/path_probe.hpp"
 
@@ -53,6 +54,28 @@ std::string existingFile(const common::JsonReader& r, const std::string& base, c
   return p;
 }
 
+// A "groups" entry may carry a short "name" for its column (instead of its key=value list): a run-file-safe
+// word, unique within the axis.
+void checkGroupNames(const common::JsonReader& parent, const common::Json& groups) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const common::Json& g = groups[i];
+    if (!g.is_object() || !g.contains(kGroupNameKey)) continue;
+    const std::string key = std::string("sweep.") + kGroupsAxis + "[" + std::to_string(i) + "]." + kGroupNameKey;
+    const common::Json& name = g.at(kGroupNameKey);
+    if (!name.is_string()) throw parent.error(key, "expected a string: the group's column name");
+    const std::string text = name.get<std::string>();
+    if (!isGroupName(text))
+      throw parent.error(key, "'" + text + "' is not a group name: 1-64 characters of a-z A-Z 0-9 . _ - +, "
+                              "and no '=' (it names the group's run files)");
+    if (g.size() < 2) throw parent.error(key, "a group of a name alone sets nothing");
+    const auto [it, fresh] = seen.emplace(text, i);
+    if (!fresh)
+      throw parent.error(key, "'" + text + "' names groups " + std::to_string(it->second) + " and " +
+                                  std::to_string(i) + " of the sweep");
+  }
+}
+
 std::vector<SweepAxis> parseSweep(const common::JsonReader& parent) {
   std::vector<SweepAxis> axes;
   const common::Json& raw = parent.raw("sweep");
@@ -60,6 +83,7 @@ std::vector<SweepAxis> parseSweep(const common::JsonReader& parent) {
   for (auto it = raw.begin(); it != raw.end(); ++it) {
     if (!it->is_array() || it->empty())
       throw parent.error("sweep." + it.key(), "expected a non-empty list of values");
+    if (it.key() == kGroupsAxis) checkGroupNames(parent, *it);
     axes.push_back({it.key(), std::vector<common::Json>(it->begin(), it->end())});
   }
   return axes;
@@ -114,6 +138,16 @@ ExperimentSource loadExperimentSource(const std::string& path, const std::vector
   return source;
 }
 
+bool isGroupName(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '-' || c == '+';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 std::vector<SweepPoint> expandSweep(const std::vector<SweepAxis>& axes) {
   std::vector<SweepPoint> points{SweepPoint{}};
   for (const auto& axis : axes) {
@@ -129,11 +163,19 @@ std::vector<SweepPoint> expandSweep(const std::vector<SweepAxis>& axes) {
         // An object value is several assignments at once (one group per object, not their product):
         // {"type": "bls", "inputs": "raw"} under "policy" sets policy.inputs and policy.type; under the axis
         // "groups" the members are whole key paths ({"policy.type": "bls", "trials.insertions": 20}).
-        if (value.is_object() && !value.empty())
-          for (auto member = value.begin(); member != value.end(); ++member)
+        if (value.is_object() && !value.empty()) {
+          const bool named = axis.key == kGroupsAxis && value.contains(kGroupNameKey);
+          const std::string before = q.name;
+          for (auto member = value.begin(); member != value.end(); ++member) {
+            if (named && member.key() == kGroupNameKey) continue;
             assign(axis.key == kGroupsAxis ? member.key() : axis.key + "." + member.key(), *member);
-        else
+          }
+          // A named group's column is its name; the assignments are the same either way.
+          if (named)
+            q.name = before + (before.empty() ? "" : ",") + value.at(kGroupNameKey).get<std::string>();
+        } else {
           assign(axis.key, value);
+        }
         next.push_back(std::move(q));
       }
     points = std::move(next);

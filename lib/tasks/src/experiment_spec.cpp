@@ -44,6 +44,7 @@ PolicySpec parsePolicy(const common::JsonReader& r) {
   p.input_scaling = r.oneOf("input_scaling", {"per_newton", "raw"}, p.input_scaling);
   p.inputs = r.oneOf("inputs", {"raw", "tool_frame", "contact_polar"}, p.inputs);
   p.search_disk_clip = r.boolean("search_disk_clip", p.search_disk_clip);
+  p.relabel = r.oneOf("relabel", {"paper", "located_centre"}, p.relabel);
   r.finish();
   return p;
 }
@@ -78,6 +79,21 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   m.transfer_shape_scale = r.vector("transfer_shape_scale", 2, m.transfer_shape_scale);
   m.descend_shape_scale = r.vector("descend_shape_scale", 2, m.descend_shape_scale);
   m.retract_shape_scale = r.vector("retract_shape_scale", 2, m.retract_shape_scale);
+  if (r.has("locate")) {
+    const auto l = r.object("locate");
+    LocateSpec& c = m.locate;
+    // Bounds: a guard below the sensor's noise floor trips in free air; above 50 N a probe dents the part.
+    c.guard_force_n = l.inRange("guard_force_n", 0.2, 50.0, c.guard_force_n);
+    c.press_force_n = l.inRange("press_force_n", 0.0, 50.0, c.press_force_n);
+    c.speed_m_per_s = l.inRange("speed_m_per_s", 1e-4, 0.5, c.speed_m_per_s);
+    c.fast_speed_m_per_s = l.inRange("fast_speed_m_per_s", 1e-4, 0.5, c.fast_speed_m_per_s);
+    c.max_travel_m = l.inRange("max_travel_m", 1e-4, 0.05, c.max_travel_m);
+    c.approach_m = l.inRange("approach_m", 0.0, 0.05, c.approach_m);
+    if (c.approach_m >= c.max_travel_m) throw l.error("approach_m", "must be shorter than max_travel_m");
+    c.lift_m = l.inRange("lift_m", 0.0, 0.01, c.lift_m);
+    c.settle_s = l.inRange("settle_s", 0.0, 1.0, c.settle_s);
+    l.finish();
+  }
   r.finish();
   return m;
 }

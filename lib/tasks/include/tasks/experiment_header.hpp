@@ -35,6 +35,12 @@ inline constexpr int kMaxSeedCount = 100000;
 /// The sweep axis whose values are objects of whole key paths, one group each (see expandSweep).
 inline constexpr const char* kGroupsAxis = "groups";
 
+/// The member of a "groups" entry that names its group (the column of tables and compare) instead of the
+/// entry's key=value list: {"name": "bls_rr_polar", "policy.type": "bls_rr", ...}. Not an assignment.
+inline constexpr const char* kGroupNameKey = "name";
+/// A group name: 1-64 characters of a-z A-Z 0-9 . _ - + (no '=', so it never reads as an assignment).
+bool isGroupName(const std::string& name);
+
 /// One axis of a sweep: a key path (as for --set) and its values.
 struct SweepAxis {
   std::string key;
@@ -82,7 +88,8 @@ struct SweepPoint {
 /// without axes. A value that is a non-empty object sets each of its members under the axis's key (one
 /// point per object, named "key.a=x,key.b=y" in the object's key order): groups that differ in several keys.
 /// Under the axis "groups" (kGroupsAxis) an object's members are whole key paths: {"policy.type": "oracle",
-/// "trials.insertions": 20} is the group "policy.type=oracle,trials.insertions=20". The batch planner (harness/src/batch/run_plan.cpp) first arranges the axes in the order the
+/// "trials.insertions": 20} is the group "policy.type=oracle,trials.insertions=20", and with a member
+/// "name": "floor" the group "floor" (kGroupNameKey; parseExperimentHeader checks names and their uniqueness). The batch planner (harness/src/batch/run_plan.cpp) first arranges the axes in the order the
 /// experiment file writes them, which common::Json does not keep.
 std::vector<SweepPoint> expandSweep(const std::vector<SweepAxis>& axes);
 

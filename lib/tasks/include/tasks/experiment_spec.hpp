@@ -49,6 +49,10 @@ struct PolicySpec {
   /// The next point of bls* and torque_direction is kept inside the search disk (search_radius_m around the
   /// start point): the cell's workspace limit. false: the ablation without it.
   bool search_disk_clip = true;
+  /// What a success teaches (relabel.hpp): "paper" (default, §III.B.4) takes the successful point p* as the
+  /// hole; "located_centre" takes the hole's centre that the cell locates after the success with four guarded
+  /// moves against the hole's wall (motion.locate; the LocateCentre leaf), and p* when locating fails.
+  std::string relabel = "paper";
   /// Not a file key: the peg tip's position in the sensor frame, from the tool description (run.cpp sets it
   /// from the world's tool; the tool_frame and contact_polar maps use it).
   Eigen::Vector3d tool_tip_in_sensor_m = Eigen::Vector3d(0, 0, -0.08);
@@ -66,6 +70,30 @@ struct TrialsSpec {
   int insertions = 100;    ///< learning trials per run, not counting the table's window
   int max_attempts = 30;   ///< attempt budget per insertion; an exhausted budget counts as max_attempts
   InitialOffsetSpec initial_offset;
+};
+
+/// Locating the hole's centre after a success (policy.relabel "located_centre"): the peg, inside the hole,
+/// is lifted `lift_m` off the table, then moved in +x, -x, +y and -y in turn by guarded linear moves at
+/// constant speed (a controller's "move until contact"), each stopped when the wall's force against the move
+/// (F/T sensor, filtered and debounced as the descent's guard, zeroed with the peg hanging free after the lift)
+/// exceeds `guard_force_n`; the peg then presses the wall with `press_force_n` (the same force on every wall, so
+/// the compliance of the flange and the wall cancels in the midpoints) and after `settle_s` the robot reads its
+/// own tip position. The centre is the midpoint of the +-x walls (exact at any y in a circular hole), then of
+/// the +-y walls after a move back to the x midpoint. Probing is slow (`speed_m_per_s`) because the ring is
+/// free on the table: it slides under about 1 N, and a faster contact shoves it (measured in
+/// tests/tasks/locate_centre_test.cpp's world: 0.1-0.5 mm at 20 mm/s and 1.5 N). The second move of an axis
+/// starts at a wall, the drawing's 2 mm diametral clearance from the other, so it covers `approach_m` at
+/// `fast_speed_m_per_s` first (the lift and the moves back to the midpoints are fast too). A probe that finds no
+/// wall within `max_travel_m` fails the locate.
+struct LocateSpec {
+  double guard_force_n = 0.5;
+  double press_force_n = 0.3;
+  double speed_m_per_s = 0.005;
+  double fast_speed_m_per_s = 0.02;
+  double approach_m = 0.0015;   ///< 0.5 mm short of the drawing's 2 mm diametral clearance
+  double max_travel_m = 0.003;  ///< longer than the 2 mm diametral clearance of the 38 mm peg in the 40 mm hole
+  double lift_m = 0.001;
+  double settle_s = 0.02;
 };
 
 /// The motion of one attempt, in the ring's nominal frame (z up from the ring's top face).
@@ -86,6 +114,7 @@ struct MotionSpec {
   Eigen::Vector2d transfer_shape_scale{1.0, 1.0};
   Eigen::Vector2d descend_shape_scale{0.0, 0.0};
   Eigen::Vector2d retract_shape_scale{0.0, 0.0};
+  LocateSpec locate;  ///< used only with policy.relabel "located_centre"
 };
 
 /// Sensing as in the paper: contact when |f| > h1, success when |f - f_d| < h2. The wrench distance uses

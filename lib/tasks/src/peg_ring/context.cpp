@@ -44,6 +44,7 @@ void PegRingContext::beginTrial(TrialRecord* record, std::uint64_t robot_seed) {
   tare_ready_ = !(spec_.sensing.retare_s > 0);
   motion_.stop();
   descent_ = DescentState::Running;
+  locate_ = LocateRun{};
 }
 
 void PegRingContext::endTrial() {
@@ -93,7 +94,9 @@ Wrench PegRingContext::readSensor() const {
 void PegRingContext::physicsStep() {
   const double dt = world_spec_.dt_s;
   if (motion_.active()) {
-    world_->commandFlangePose(flangeCommand(motion_.step(dt, forceMagnitude(filtered_.mean()))));
+    const bool probing = locate_.phase == LocateRun::Phase::Probe || locate_.phase == LocateRun::Phase::Approach;
+    const double guard_signal = probing ? locateGuardSignal() : forceMagnitude(filtered_.mean());
+    world_->commandFlangePose(flangeCommand(motion_.step(dt, guard_signal)));
   }
   world_->step();
   ++steps_;
@@ -109,6 +112,7 @@ void PegRingContext::physicsStep() {
   wrench_ = reading - tare_;
   filtered_.push(wrench_);
   if (recorder_ && recorder_->due(now())) recordFrame();
+  if (locate_.phase != LocateRun::Phase::Idle) stepLocate();
   if (descent_ != DescentState::Running) return;
   if (contact_time_s_ < 0)
     descent_tracking_m_ = std::max(
@@ -246,6 +250,142 @@ void PegRingContext::realign() {
     record_->attempt_log.back().next_point_m = next;
   }
   target_xy_m_ = next;
+}
+
+// --- locating the centre ----------------------------------------------------------------------------------
+namespace {
+
+const Eigen::Vector2d kProbeDirections[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+
+}  // namespace
+
+double PegRingContext::locateGuardSignal() const {
+  // The sensor reads what the tool exerts on the flange: a wall ahead in direction d pushes the tool back, so
+  // the reading along d is negative. Along d only, so the probe that leaves one wall is not stopped by the
+  // press it is releasing.
+  const Eigen::Vector3d f_world = world_->flangePose().linear() * (filtered_.mean() - locate_.zero).head<3>();
+  return -f_world.head<2>().dot(kProbeDirections[locate_.probe]);
+}
+
+void PegRingContext::startLocateMove(const Eigen::Vector3d& goal, double speed_m_per_s, bool guarded) {
+  const Eigen::Vector3d from = motion_.active() ? motion_.setPoint() : commandedTip();
+  motion_.startLinear(from, goal, speed_m_per_s, guarded ? spec_.motion.locate.guard_force_n : 0.0,
+                      guard_debounce_steps_);
+  locate_.wait_from_s = -1;
+}
+
+void PegRingContext::startLocate() {
+  const LocateSpec& l = spec_.motion.locate;
+  locate_ = LocateRun{};
+  locate_.phase = LocateRun::Phase::Lift;
+  locate_.start_s = now();
+  // Off what the peg rests on (the table under the hole), so the sideways moves feel the wall, not friction.
+  const Eigen::Vector3d tip = measuredTip();
+  startLocateMove({tip.x(), tip.y(), tip.z() + l.lift_m}, l.fast_speed_m_per_s, false);
+}
+
+void PegRingContext::stepLocate() {
+  using Phase = LocateRun::Phase;
+  const LocateSpec& l = spec_.motion.locate;
+  LocateRun& L = locate_;
+  const double t = now();
+  const auto along = [&](int k, double length_m) {
+    const Eigen::Vector2d d = kProbeDirections[k];
+    return Eigen::Vector3d(motion_.setPoint() + length_m * Eigen::Vector3d(d.x(), d.y(), 0));
+  };
+  // The second move of an axis starts at one wall, the drawing's clearance away from the other: it covers
+  // approach_m fast (guarded all the same), then probes slowly. The first move of an axis probes slowly from
+  // the start: the wall may be right there.
+  const auto startProbe = [&](int k) {
+    L.probe = k;
+    const bool approach = (k == 1 || k == 3) && l.approach_m > 0;
+    L.phase = approach ? Phase::Approach : Phase::Probe;
+    startLocateMove(along(k, approach ? l.approach_m : l.max_travel_m), approach ? l.fast_speed_m_per_s : l.speed_m_per_s,
+                    true);
+  };
+  switch (L.phase) {
+    case Phase::Lift:
+    case Phase::Recentre:
+      if (!motion_.finished()) return;
+      if (L.wait_from_s < 0) L.wait_from_s = t;
+      if (t < L.wait_from_s + l.settle_s) return;
+      if (L.phase == Phase::Lift) {
+        // The peg hangs free in the hole: what the sensor reads now is the zero of the wall forces (a local
+        // re-tare, so the bias the sensor drifted by does not count against the small guard).
+        L.zero = filtered_.mean();
+        startProbe(0);
+      } else if (L.probe == 1) {
+        startProbe(2);
+      } else {
+        L.phase = Phase::Done;
+        if (record_) record_->locate_time_s = t - L.start_s;
+      }
+      return;
+    case Phase::Approach:
+    case Phase::Probe:
+      if (motion_.guardTripped()) {
+        // At the wall: press it with a defined force (the same on every wall), as the descent presses down.
+        const Eigen::Vector2d d = kProbeDirections[L.probe];
+        Eigen::Vector3d press = motion_.setPoint();
+        const Eigen::Vector3d& k = world_spec_.impedance.stiffness_n_per_m;
+        press.head<2>() = measuredTip().head<2>() + d * (l.press_force_n / (L.probe < 2 ? k.x() : k.y()));
+        motion_.holdAt(press);
+        L.phase = Phase::Press;
+        L.wait_from_s = t;
+      } else if (motion_.finished() && L.phase == Phase::Approach) {
+        L.phase = Phase::Probe;
+        startLocateMove(along(L.probe, l.max_travel_m - l.approach_m), l.speed_m_per_s, true);
+      } else if (motion_.finished()) {
+        L.phase = Phase::Failed;  // no wall within max_travel_m: not where the robot thinks it is
+        if (record_) record_->locate_time_s = t - L.start_s;
+      }
+      return;
+    case Phase::Press: {
+      if (t < L.wait_from_s + l.settle_s) return;
+      const Eigen::Vector3d tip = measuredTip();
+      L.wall_m[L.probe] = L.probe < 2 ? tip.x() : tip.y();
+      if (L.probe == 0 || L.probe == 2) {
+        startProbe(L.probe + 1);
+        return;
+      }
+      L.phase = Phase::Recentre;
+      Eigen::Vector3d goal = motion_.setPoint();
+      if (L.probe == 1) {
+        L.centre_m.x() = 0.5 * (L.wall_m[0] + L.wall_m[1]);
+        goal.head<2>() = Eigen::Vector2d(L.centre_m.x(), tip.y());
+      } else {
+        L.centre_m.y() = 0.5 * (L.wall_m[2] + L.wall_m[3]);
+        goal.head<2>() = L.centre_m;
+      }
+      startLocateMove(goal, l.fast_speed_m_per_s, false);
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+PegRingContext::LocateState PegRingContext::updateLocate() {
+  using Phase = LocateRun::Phase;
+  switch (locate_.phase) {
+    case Phase::Idle:
+      return LocateState::Off;
+    case Phase::Done:
+      if (!observations_.empty()) {
+        observations_.back().located = true;
+        observations_.back().located_centre_m = locate_.centre_m;
+      }
+      if (record_) {
+        record_->located = true;
+        record_->located_centre_m = locate_.centre_m;
+      }
+      return LocateState::Located;
+    case Phase::Failed:
+      if (record_) record_->locate_failed = true;
+      return LocateState::Failed;
+    default:
+      return LocateState::Running;
+  }
 }
 
 }  // namespace tasks::peg_ring

@@ -1,5 +1,7 @@
 #include "tasks/peg_ring/guarded_motion.hpp"
 
+#include <algorithm>
+
 namespace tasks::peg_ring {
 
 void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& start_tip_m,
@@ -19,6 +21,26 @@ void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& st
   guard_run_ = 0;
   guard_tripped_ = false;
   held_ = false;
+  linear_ = false;
+  active_ = true;
+}
+
+void GuardedMotion::startLinear(const Eigen::Vector3d& start_tip_m, const Eigen::Vector3d& goal_tip_m,
+                                double speed_m_per_s, double guard_force_n, int guard_debounce_steps) {
+  rollout_.reset();
+  linear_ = true;
+  linear_start_m_ = start_tip_m;
+  const Eigen::Vector3d d = goal_tip_m - start_tip_m;
+  linear_length_m_ = d.norm();
+  linear_direction_ = linear_length_m_ > 0 ? Eigen::Vector3d(d / linear_length_m_) : Eigen::Vector3d::Zero();
+  linear_done_m_ = 0;
+  linear_speed_m_per_s_ = speed_m_per_s;
+  set_point_m_ = start_tip_m;
+  guard_force_n_ = guard_force_n;
+  guard_debounce_steps_ = guard_debounce_steps < 1 ? 1 : guard_debounce_steps;
+  guard_run_ = 0;
+  guard_tripped_ = false;
+  held_ = false;
   active_ = true;
 }
 
@@ -28,7 +50,13 @@ Eigen::Vector3d GuardedMotion::step(double dt_s, double force_n) {
     guard_run_ = force_n > guard_force_n_ ? guard_run_ + 1 : 0;
     if (guard_run_ >= guard_debounce_steps_) guard_tripped_ = true;
   }
-  if (!guard_tripped_ && !held_ && !rollout_->done()) {
+  if (guard_tripped_ || held_) return set_point_m_;
+  if (linear_) {
+    if (linear_done_m_ < linear_length_m_) {
+      linear_done_m_ = std::min(linear_length_m_, linear_done_m_ + linear_speed_m_per_s_ * dt_s);
+      set_point_m_ = linear_start_m_ + linear_done_m_ * linear_direction_;
+    }
+  } else if (!rollout_->done()) {
     rollout_->step(dt_s);
     set_point_m_ = rollout_->position().head<3>();
   }

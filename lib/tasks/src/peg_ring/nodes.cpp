@@ -88,6 +88,25 @@ class PredictAndRealign final : public MotionAction {
   Status onRunning() override { return ctx().motionFinished() ? Status::Failure : Status::Running; }
 };
 
+/// After a success, with policy.relabel located_centre: four guarded moves against the hole's wall locate its
+/// centre for the labels (context.hpp, LocateSpec). Otherwise Success at once, in the same tick, so a run
+/// without the option steps exactly as before. A failed locate is Success too: the insertion succeeded, and
+/// the labels fall back to the paper's p*.
+class LocateCentre final : public MotionAction {
+ public:
+  using MotionAction::MotionAction;
+
+ private:
+  Status onStart() override {
+    if (!ctx().locatesCentre()) return Status::Success;
+    ctx().startLocate();
+    return onRunning();
+  }
+  Status onRunning() override {
+    return ctx().updateLocate() == PegRingContext::LocateState::Running ? Status::Running : Status::Success;
+  }
+};
+
 class PlaceAndRetract final : public MotionAction {
  public:
   using MotionAction::MotionAction;
@@ -109,6 +128,7 @@ void registerPegRingNodes(bt::Factory& factory, PegRingContext* context) {
   factory.registerNodeType<WatchForce>("WatchForce", context);
   factory.registerNodeType<InsertionSucceeded>("InsertionSucceeded", context);
   factory.registerNodeType<PredictAndRealign>("PredictAndRealign", context);
+  factory.registerNodeType<LocateCentre>("LocateCentre", context);
   factory.registerNodeType<PlaceAndRetract>("PlaceAndRetract", context);
 }
 

@@ -113,6 +113,9 @@ Json toJson(const TrialRecord& t) {
             {"sim_time_s", t.sim_time_s}};
   if (!t.grasp.isZero()) j["grasp"] = toJson(t.grasp);
   if (t.model_new_directions > 0) j["model_new_directions"] = t.model_new_directions;
+  if (t.located) j["located_centre_m"] = vec(t.located_centre_m);
+  if (t.locate_failed) j["locate_failed"] = true;
+  if (t.located || t.locate_failed) j["locate_time_s"] = t.locate_time_s;
   if (!t.error.empty()) j["error"] = t.error;
   return j;
 }
@@ -150,6 +153,12 @@ TrialRecord trialFromJson(const Json& j) {
   t.sim_time_s = j.at("sim_time_s").get<double>();
   if (j.contains("grasp")) t.grasp = graspFromJson(j.at("grasp"));
   if (j.contains("model_new_directions")) t.model_new_directions = j.at("model_new_directions").get<int>();
+  if (j.contains("located_centre_m")) {
+    t.located = true;
+    t.located_centre_m = vecFrom<2>(j.at("located_centre_m"));
+  }
+  if (j.contains("locate_failed")) t.locate_failed = j.at("locate_failed").get<bool>();
+  if (j.contains("locate_time_s")) t.locate_time_s = j.at("locate_time_s").get<double>();
   if (j.contains("error")) t.error = j.at("error").get<std::string>();
   return t;
 }

@@ -84,6 +84,17 @@ class PegRingContext {
   /// Asks the policy for the next point after the last (failed) attempt and makes it the target.
   void realign();
 
+  // --- locating the hole's centre after a success (policy.relabel located_centre; motion.locate) ---
+  enum class LocateState { Off, Running, Located, Failed };
+  /// Whether the experiment locates the centre after a success (else the LocateCentre leaf is a no-op).
+  bool locatesCentre() const { return spec_.policy.relabel == "located_centre"; }
+  /// Starts the four guarded wall moves from where the successful descent holds the peg.
+  void startLocate();
+  /// Where locating stands; Located puts the centre on the last observation (and the trial record).
+  LocateState updateLocate();
+  /// The located centre, by the robot's own kinematics (world xy of its believed tip).
+  const Eigen::Vector2d& locatedCentre() const { return locate_.centre_m; }
+
   void setSuccessWrench(const Wrench& f_d) { success_wrench_ = f_d; }
   const Wrench& successWrench() const { return success_wrench_; }
   const ExperimentSpec& spec() const { return spec_; }
@@ -103,6 +114,12 @@ class PegRingContext {
   void recordFrame();
   /// (Re)starts the guarded descent from `from` and the sensing of the attempt, its clock included.
   void beginDescent(const Eigen::Vector3d& from);
+  /// One physics step of locating (phase changes at the servo rate, as a controller's guarded move).
+  void stepLocate();
+  /// A straight move of the tip set point to `goal` at constant speed; guarded against the wall when `guarded`.
+  void startLocateMove(const Eigen::Vector3d& goal, double speed_m_per_s, bool guarded);
+  /// The force the wall puts on the tool against the probing direction (the guard's signal), in N.
+  double locateGuardSignal() const;
 
   const ExperimentSpec& spec_;
   const sim::WorldSpec& world_spec_;
@@ -143,6 +160,18 @@ class PegRingContext {
   Wrench decision_wrench_ = Wrench::Zero();
   bool decision_contact_ = false;
   DescentState descent_ = DescentState::Running;
+
+  struct LocateRun {
+    enum class Phase { Idle, Lift, Approach, Probe, Press, Recentre, Done, Failed };
+    Phase phase = Phase::Idle;
+    int probe = 0;             ///< 0..3: +x, -x, +y, -y
+    double wait_from_s = -1;   ///< when the current motion finished or pressed the wall
+    double start_s = 0;        ///< trial time when locating started
+    double wall_m[4] = {0, 0, 0, 0};  ///< the tip's x (probes 0, 1) or y (2, 3) at each wall
+    Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
+    Wrench zero = Wrench::Zero();  ///< the reading with the peg hanging free after the lift
+  };
+  LocateRun locate_;
 
   Wrench success_wrench_ = Wrench::Zero();
   bool last_success_ = false;

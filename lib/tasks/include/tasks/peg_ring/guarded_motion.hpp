@@ -19,6 +19,11 @@ class GuardedMotion {
   void start(const dmp::SkillSpec& skill, const Eigen::Vector3d& start_tip_m, const Eigen::Vector3d& goal_tip_m,
              double duration_s, double dt_s, const Eigen::Vector2d& shape_scale, double guard_force_n = 0,
              int guard_debounce_steps = 1);
+  /// A straight move at constant `speed_m_per_s` (a controller's linear guarded move, e.g. "move until
+  /// contact"): the set point advances along the line at that speed until it reaches `goal_tip_m`. The guard
+  /// works as for a rollout.
+  void startLinear(const Eigen::Vector3d& start_tip_m, const Eigen::Vector3d& goal_tip_m, double speed_m_per_s,
+                   double guard_force_n = 0, int guard_debounce_steps = 1);
   /// Advances one physics step; `force_n` is the (filtered) measured |f|. Returns the tip set point. No allocation.
   Eigen::Vector3d step(double dt_s, double force_n);
   void stop() { active_ = false; }
@@ -30,7 +35,7 @@ class GuardedMotion {
   bool held() const { return held_; }
 
   bool active() const { return active_; }
-  bool finished() const { return active_ && rollout_ && rollout_->done(); }
+  bool finished() const { return active_ && (linear_ ? linear_done_m_ >= linear_length_m_ : rollout_ && rollout_->done()); }
   bool guardTripped() const { return guard_tripped_; }
   const Eigen::Vector3d& setPoint() const { return set_point_m_; }
 
@@ -43,6 +48,11 @@ class GuardedMotion {
   bool active_ = false;
   bool guard_tripped_ = false;
   bool held_ = false;
+  // the linear mode (startLinear)
+  bool linear_ = false;
+  Eigen::Vector3d linear_start_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d linear_direction_ = Eigen::Vector3d::Zero();
+  double linear_length_m_ = 0, linear_done_m_ = 0, linear_speed_m_per_s_ = 0;
 };
 
 }  // namespace tasks::peg_ring

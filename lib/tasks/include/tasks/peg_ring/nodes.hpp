@@ -11,6 +11,8 @@
 //   ├── Fallback                       inserted, or predict and try again
 //   │   ├── InsertionSucceeded  (C)    |f − f_d| < h2
 //   │   └── PredictAndRealign   (A)    policy -> next point; retract skill; Failure (the attempt failed)
+//   ├── LocateCentre            (A)    not in Fig. 9: with policy.relabel located_centre, guarded moves
+//   │                                  against the hole's wall locate its centre for the labels; else a no-op
 //   └── PlaceAndRetract         (A)    retract skill out of the ring
 //
 // A failed attempt makes the root fail; the runner ticks it again from the root, which moves to the new
@@ -20,7 +22,7 @@
 
 namespace tasks::peg_ring {
 
-/// Registers the seven leaves acting on `context` (a constructor argument of every node; it must outlive
+/// Registers the eight leaves acting on `context` (a constructor argument of every node; it must outlive
 /// the trees built). With `context` null the nodes can be built (to validate a tree file) but throw
 /// bt::LogicError when ticked.
 void registerPegRingNodes(bt::Factory& factory, PegRingContext* context);

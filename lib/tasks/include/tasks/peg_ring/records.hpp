@@ -60,6 +60,12 @@ struct TrialRecord {
   int model_samples = 0;  ///< training samples in the policy's model after this trial's update
   /// Greville's new-direction branch (eq. 19, c != 0) taken by the run's updates so far (logged when > 0).
   int model_new_directions = 0;
+  /// policy.relabel located_centre: the centre the cell located after the success (robot's kinematics), or
+  /// that locating failed; the simulated time it took (s). Logged only when locating ran.
+  bool located = false;
+  Eigen::Vector2d located_centre_m = Eigen::Vector2d::Zero();
+  bool locate_failed = false;
+  double locate_time_s = 0;
   long long steps = 0;
   double sim_time_s = 0;
   std::string error;      ///< a physics failure of this trial (the run goes on); empty when fine

@@ -13,6 +13,11 @@ struct AttemptObservation {
   /// The cell saw this attempt disturbed (sensing.disturbance_tracking_m: the flange was off its commanded xy
   /// when the guard tripped); its wrench is not learned.
   bool disturbed = false;
+  /// A successful attempt after which the cell located the hole's centre (policy.relabel located_centre): the
+  /// centre by the robot's own kinematics, from guarded moves against the hole's wall. The labels use it
+  /// instead of this attempt's point.
+  bool located = false;
+  Eigen::Vector2d located_centre_m = Eigen::Vector2d::Zero();
 };
 
 /// A training sample of the policy: contact wrench -> correction towards the hole (world xy).

@@ -1,0 +1,122 @@
+// Locating the hole's centre after a success (policy.relabel located_centre): in the Bullet world, with the
+// datasheet sensor's noise and drifting bias, the peg is inserted off centre inside the 1 mm radial clearance
+// of the 38 mm peg in the 40 mm hole, and the four guarded moves against the hole's wall must find the centre.
+// The wall is the simulated ring (the moves stop because the solver's contact stops the peg, felt through the
+// simulated F/T sensor), and the located centre must not move when the ground truth the world offers is
+// corrupted: locating reads only the robot's kinematics and its sensor.
+#include <catch2/catch.hpp>
+
+#include "dmp/skill_file.hpp"
+#include "sim/world.hpp"
+#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/context.hpp"
+#include "tasks/peg_ring/policy.hpp"
+
+using namespace tasks::peg_ring;
+
+namespace {
+
+struct Located {
+  PegRingContext::LocateState state = PegRingContext::LocateState::Off;
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d true_centre_m = Eigen::Vector2d::Zero();
+  bool inserted_before = false;
+  double time_s = 0;
+  double ring_moved_m = 0;  ///< how far locating pushed the (free) ring
+};
+
+/// One guarded descent at `offset_m` from the ring's centre, then locating; `tamper` corrupts the ground
+/// truth of the world before anything runs.
+Located insertAndLocate(const tasks::ExperimentSpec& spec, const Eigen::Vector2d& offset_m, bool tamper) {
+  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
+  const Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")),
+                      dmp::readSkillFile(spec.skill_paths.at("descend")),
+                      dmp::readSkillFile(spec.skill_paths.at("retract"))};
+  auto policy = makePolicy(spec.policy, 1);
+  PegRingContext ctx(spec, world_spec, skills, *policy);
+  ctx.setWorld(std::make_unique<sim::World>(world_spec, 7));
+  const Eigen::Vector2d centre = ctx.world().evaluationTruth().ring_pose.translation().head<2>();
+  if (tamper)
+    ctx.world().tamperGroundTruth([](sim::GroundTruth& g) {
+      g.ring_pose.translation() += Eigen::Vector3d(0.004, -0.003, 0.01);
+      g.peg_inserted = !g.peg_inserted;
+      g.peg_insertion_depth_m = -1;
+    });
+  ctx.beginTrial(nullptr, 5);
+  ctx.resetAbove(centre + offset_m);
+  ctx.setTarget(centre + offset_m);
+  ctx.startDescent();
+  constexpr int kStepsPerTick = 10;  // the task's 100 Hz tree on the 1 ms physics step
+  while (ctx.updateDescent() == DescentState::Running)
+    for (int s = 0; s < kStepsPerTick; ++s) ctx.physicsStep();
+  ctx.stopMotion();
+  Located out;
+  out.true_centre_m = centre;
+  out.inserted_before = ctx.world().evaluationTruth().peg_inserted;
+  const double t0 = ctx.now();
+  ctx.startLocate();
+  while ((out.state = ctx.updateLocate()) == PegRingContext::LocateState::Running && ctx.now() < t0 + 5.0)
+    for (int s = 0; s < kStepsPerTick; ++s) ctx.physicsStep();
+  out.centre_m = ctx.locatedCentre();
+  out.ring_moved_m = (ctx.world().evaluationTruth().ring_pose.translation().head<2>() - centre).norm();
+  out.time_s = ctx.now() - t0;
+  return out;
+}
+
+tasks::ExperimentSpec locateSpec(std::vector<std::string> extra = {}) {
+  // The paper regime's experiment (datasheet sensor, noise and drifting bias), without the robot's unknown
+  // grasp and repeatability errors: with them the centre is found in the robot's belief, off the true one by
+  // exactly those errors (up to 0.13 mm), which is what the labels need but not what this test measures.
+  std::vector<std::string> overrides = {"policy.relabel=located_centre", "policy.type=torque_direction",
+                                        "robot.repeatability_m=0", "robot.grasp_offset_m=0", "robot.grasp_tilt_rad=0"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring_paper.json", overrides);
+}
+
+// Offsets inside the region from which the descent slides into the hole (up to about 1.1 mm).
+const std::vector<Eigen::Vector2d> kOffsets = {{0, 0},           {0.0006, 0},       {0, -0.0007},
+                                               {0.0005, 0.0005}, {-0.0007, 0.0003}, {-0.0004, -0.0006}};
+
+}  // namespace
+
+TEST_CASE("guarded moves against the hole's wall find its centre within 0.05 mm", "[peg_ring][locate]") {
+  const auto spec = locateSpec();
+  for (const Eigen::Vector2d& offset : kOffsets) {
+    INFO("offset " << offset.transpose() * 1e3 << " mm");
+    const Located r = insertAndLocate(spec, offset, false);
+    REQUIRE(r.inserted_before);
+    REQUIRE(r.state == PegRingContext::LocateState::Located);
+    CHECK((r.centre_m - r.true_centre_m).norm() < 5e-5);
+    // The ring is free on the table (0.3 kg): the moves must be gentle enough not to shove it.
+    CHECK(r.ring_moved_m < 1e-5);
+  }
+}
+
+TEST_CASE("a located centre does not read the ground truth", "[peg_ring][locate]") {
+  const auto spec = locateSpec();
+  for (const Eigen::Vector2d& offset : {kOffsets[1], kOffsets[3]}) {
+    const Located honest = insertAndLocate(spec, offset, false);
+    const Located fooled = insertAndLocate(spec, offset, true);
+    REQUIRE(honest.state == PegRingContext::LocateState::Located);
+    CHECK(fooled.state == honest.state);
+    CHECK(fooled.centre_m == honest.centre_m);  // bit for bit: the truth the world offers was never asked
+    CHECK(fooled.time_s == honest.time_s);
+  }
+}
+
+TEST_CASE("the located centre follows the wall of a wider hole", "[peg_ring][locate]") {
+  // The same ring with a 40.6 mm hole: the clearance is 1.3 mm per side and the centre is found as well.
+  const auto spec = locateSpec({"world.ring.inner_diameter_m=0.0406"});
+  const Located r = insertAndLocate(spec, {0.0009, -0.0004}, false);
+  REQUIRE(r.inserted_before);
+  REQUIRE(r.state == PegRingContext::LocateState::Located);
+  CHECK((r.centre_m - r.true_centre_m).norm() < 5e-5);
+}
+
+TEST_CASE("a guarded move that meets no wall fails the locate", "[peg_ring][locate]") {
+  // 0.5 mm of travel cannot reach a wall 1 mm away: the moves are stopped by the wall or by nothing.
+  const auto spec = locateSpec({"motion.locate.max_travel_m=0.0005", "motion.locate.approach_m=0"});
+  const Located r = insertAndLocate(spec, {0, 0}, false);
+  REQUIRE(r.inserted_before);
+  CHECK(r.state == PegRingContext::LocateState::Failed);
+}
