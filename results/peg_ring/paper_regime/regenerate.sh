@@ -3,3 +3,5 @@
 # The headline (`make run`'s experiment): the paper's regime, one group per policy, evaluation seeds 1-10.
 "$HARNESS" run experiments/peg_ring_paper.json --out "$OUT" --jobs 2 --quiet
 "$HARNESS" plot "$OUT" >/dev/null
+# |p* - c| and, for the groups that locate the centre, |h - c| and the seconds locating took (labels.md).
+scripts/label-error "$OUT" >"$OUT/labels.md"
