@@ -1,0 +1,10 @@
+# The commands that made this folder; scripts/regenerate-results runs them from the repository root with
+# $HARNESS (the binary) and $OUT (a scratch folder that then replaces this one).
+# summary-only
+# Evaluation seeds 1-10: the disturbed profiles with labels to the located centre (policy.relabel
+# located_centre), each group one profile file's content on experiments/peg_ring.json (K = 8): the nominal run,
+# peg_ring_pushed.json's pushes with the disturbance guard (as pushed_guarded/) and peg_ring_sensor_drift.json's
+# drift with the re-tare (as sensor_drift_retared/), for the profile files' raw `bls` and for `bls_rr` on
+# contact_polar; labels.md: label errors and locating time (scripts/label-error, before the logs are pruned).
+"$HARNESS" run experiments/peg_ring.json --out "$OUT" --jobs 2 --quiet --set 'sweep={"groups":[{"name":"raw_nominal","policy.relabel":"located_centre"},{"name":"raw_pushed_guarded","policy.relabel":"located_centre","disturbance_profile":"flange_push","disturbances":[{"type":"flange_push","first":2,"every":4,"attempt":1,"start_s":0.05,"duration_s":0.15,"force_n":[6.0,-4.0,0.0]}],"sensing.disturbance_tracking_m":0.0003},{"name":"raw_drift_retared","policy.relabel":"located_centre","disturbance_profile":"sensor_drift","disturbances":[{"type":"sensor_drift","rate_per_s":[0.004,-0.003,0.006,0.0,0.0,0.0]}],"sensing.retare_s":0.01},{"name":"rr_polar_nominal","policy.type":"bls_rr","policy.inputs":"contact_polar","policy.relabel":"located_centre"},{"name":"rr_polar_pushed_guarded","policy.type":"bls_rr","policy.inputs":"contact_polar","policy.relabel":"located_centre","disturbance_profile":"flange_push","disturbances":[{"type":"flange_push","first":2,"every":4,"attempt":1,"start_s":0.05,"duration_s":0.15,"force_n":[6.0,-4.0,0.0]}],"sensing.disturbance_tracking_m":0.0003},{"name":"rr_polar_drift_retared","policy.type":"bls_rr","policy.inputs":"contact_polar","policy.relabel":"located_centre","disturbance_profile":"sensor_drift","disturbances":[{"type":"sensor_drift","rate_per_s":[0.004,-0.003,0.006,0.0,0.0,0.0]}],"sensing.retare_s":0.01}]}'
+scripts/label-error "$OUT" >"$OUT/labels.md"
