@@ -81,7 +81,7 @@ struct TrialsSpec {
 /// own tip position. The centre is the midpoint of the +-x walls (exact at any y in a circular hole), then of
 /// the +-y walls after a move back to the x midpoint. Probing is slow (`speed_m_per_s`) because the ring is
 /// free on the table: it slides under about 1 N, and a faster contact shoves it (measured in
-/// tests/tasks/locate_centre_test.cpp's world: 0.1-0.5 mm at 20 mm/s and 1.5 N). The second move of an axis
+/// tests/tasks/locate_centre_test.cpp's world: 0.09-0.31 mm at 20 mm/s and 1.5 N). The second move of an axis
 /// starts at a wall, the drawing's 2 mm diametral clearance from the other, so it covers `approach_m` at
 /// `fast_speed_m_per_s` first (the lift and the moves back to the midpoints are fast too). A probe that finds no
 /// wall within `max_travel_m` fails the locate.
