@@ -1,5 +1,5 @@
 // `harness tree TREE.xml [--main ID] [--png FILE] [--dot FILE] [--trace TRACE.jsonl]`: builds the tree against the
-// tasks' node registry (so a typo in a node ID or port is caught before a batch runs) and draws it.
+// nodes of one task (so a typo in a node ID or port is caught before a batch runs) and draws it.
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -69,6 +69,7 @@ void addTreeCommand(CLI::App& app) {
   cmd->callback([opt] {
     if (!opt->png.empty()) checkOutputPath(opt->png, "--png");
     if (!opt->dot.empty()) checkOutputPath(opt->dot, "--dot");
+    tasks::validateTreeFile(opt->tree, opt->main);
     bt::Factory factory;
     tasks::registerTaskNodes(factory);
     const bt::Tree tree = factory.createTreeFromFile(opt->tree, opt->main);

@@ -40,18 +40,12 @@ const std::map<std::string, Validator>& validators() {
   return table;
 }
 
-void validateTree(const std::string& path) {
-  bt::Factory factory;
-  tasks::registerTaskNodes(factory);
-  factory.createTreeFromFile(path);  // throws common::InputError with file and line
-}
-
 void validateFile(const std::string& path) {
   const auto endsWith = [&](const char* suffix) {
     const std::size_t n = std::strlen(suffix);
     return path.size() >= n && path.compare(path.size() - n, n, suffix) == 0;
   };
-  if (endsWith(".xml")) return validateTree(path);
+  if (endsWith(".xml")) return tasks::validateTreeFile(path);  // throws common::InputError with file and line
   if (endsWith(".csv")) return static_cast<void>(dmp::readDemoCsv(path));  // a demonstration (t, x, y, z...)
   const common::Json doc = common::readJsonFile(path);
   if (!doc.is_object()) throw common::InputError({path, 0, 0, ""}, "expected a JSON object at the top level");

@@ -5,7 +5,7 @@
 #include "sim/world.hpp"
 #include "tasks/wiping/part_detection.hpp"
 #include "tasks/wiping/part_perception.hpp"
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ void BM_PartDetection(benchmark::State& state) {
 BENCHMARK(BM_PartDetection)->Unit(benchmark::kMillisecond);
 
 void BM_WipingRun(benchmark::State& state) {
-  const auto spec = tasks::wiping::loadWipingExperiment(kRoot + "/experiments/wiping/nominal.json");
+  const auto spec = tasks::wiping::loadWipingSpec(kRoot + "/experiments/wiping/nominal.json");
   double sim_s = 0, camera_s = 0, detection_s = 0;
   for (auto _ : state) {
     const auto r = tasks::wiping::runWipingTrial(spec, 1);

@@ -6,7 +6,7 @@
 #include "common/atomic_file.hpp"
 #include "common/random.hpp"
 #include "support/temp_dir.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/summary.hpp"
 
 namespace harness_test {
@@ -42,9 +42,9 @@ inline std::string writeResultDir(const test_support::TempDir& tmp, const std::s
                                   int seeds = 5, int insertions = 30) {
   const auto dir = tmp.path() / name;
   std::filesystem::create_directories(dir / "runs");
-  tasks::ExperimentSpec spec;
-  spec.name = name;
-  spec.task = "peg_ring";
+  tasks::peg_ring::PegRingSpec spec;
+  spec.header.name = name;
+  spec.header.task = "peg_ring";
   spec.table.checkpoints = {0, 5, 10, 20};
   tasks::peg_ring::GroupRuns g{"bls", {}, {}};
   for (int s = 1; s <= seeds; ++s) {

@@ -71,7 +71,7 @@ class TouchTask final : public tasks::Task {
   std::shared_ptr<const tasks::TaskSpec> parse(const tasks::ExperimentSource& source) const override {
     const common::JsonReader r(source.experiment, source.path);
     auto s = std::make_shared<TouchSpec>();
-    s->header = tasks::parseExperimentHeader(r, source, {{}, false}, 3);
+    s->header = tasks::parseExperimentHeader(r, source, {"touch", {}, false, 3});
     if (r.has("touch")) {
       const auto t = r.object("touch");
       s->trials = static_cast<int>(t.integerInRange("trials", 1, 1000, s->trials));

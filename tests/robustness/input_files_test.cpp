@@ -59,6 +59,27 @@ TEST_CASE("a peg-ring experiment pointed at a world that cannot serve it is reje
   ws.expectRefused("validate exp.json", "the peg_ring task needs a ring");
 }
 
+TEST_CASE("an experiment's tree may use only its own task's nodes, in validate and in run") {
+  Workspace ws;
+  // The wiping tree builds against the wiping nodes, but a peg-ring run registers only its own.
+  const std::string wiping_tree = robustness::shipped("experiments/trees/wiping.xml");
+  ws.jsonCopy(kExperiment, "exp.json", {"tree=" + wiping_tree});
+  ws.expectRefused("validate exp.json", "wiping.xml:");
+  ws.expectRefused("validate exp.json", "TableClean");
+  ws.expectRefused("run exp.json --out o " + std::string(robustness::kTinyRun), "TableClean");
+  ws.jsonCopy("experiments/wiping/nominal.json", "wipe.json", {"tree=" + robustness::shipped("experiments/trees/peg_ring.xml")});
+  ws.expectRefused("run wipe.json --out o --quiet", "peg_ring.xml:");
+  // A tree file on its own must build against one task's nodes: one leaf of each task is refused.
+  std::string tree = test_support::readAll(robustness::shipped("experiments/trees/peg_ring.xml"));
+  const auto at = tree.find("<AtApproachPose");
+  REQUIRE(at != std::string::npos);
+  tree.insert(at, "<TableClean/>");
+  ws.write("mixed.xml", tree);
+  ws.expectRefused("validate mixed.xml", "mixed.xml: the tree uses the nodes of several tasks");
+  ws.expectRefused("tree mixed.xml", "several tasks");
+  CHECK(ws.harness("validate " + sh(wiping_tree)).exit_code == 0);
+}
+
 TEST_CASE("physically implausible world values are rejected with their range") {
   Workspace ws;
   const std::pair<std::string, std::string> cases[] = {

@@ -11,7 +11,7 @@
 #include "bls/greville.hpp"
 #include "bls/penrose.hpp"
 #include "common/random.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -70,12 +70,12 @@ void learn(Policy& p, int insertions, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("bls policies learn from relabelled attempts and the frozen one does not") {
-  tasks::PolicySpec spec;
+  tasks::peg_ring::PolicySpec spec;
   spec.bls.feature_windows = 4;
   spec.bls.nodes_per_window = 6;
   spec.bls.enhancement_nodes = 40;
-  for (auto type : {tasks::PolicyType::Bls, tasks::PolicyType::BlsRecursiveRidge, tasks::PolicyType::BlsFrozen}) {
-    INFO(tasks::policyTypeName(type));
+  for (auto type : {tasks::peg_ring::PolicyType::Bls, tasks::peg_ring::PolicyType::BlsRecursiveRidge, tasks::peg_ring::PolicyType::BlsFrozen}) {
+    INFO(tasks::peg_ring::policyTypeName(type));
     spec.type = type;
     auto policy = makePolicy(spec, 5);
     policy->calibrate(calibration(8, 0.002));
@@ -83,10 +83,10 @@ TEST_CASE("bls policies learn from relabelled attempts and the frozen one does n
     const double before = heldOutError(*policy, 99);
     learn(*policy, 60, 17);
     const double after = heldOutError(*policy, 99);
-    if (type == tasks::PolicyType::BlsFrozen) {
+    if (type == tasks::peg_ring::PolicyType::BlsFrozen) {
       CHECK(policy->modelSamples() == 8);
       CHECK(after == before);
-    } else if (type == tasks::PolicyType::Bls) {
+    } else if (type == tasks::peg_ring::PolicyType::Bls) {
       // Greville's update is exact minimum-norm interpolation (no ridge): on nearly collinear wrenches with
       // label noise it may get worse, not better (see results/peg_ring/README.md). It must stay finite.
       CHECK(policy->modelSamples() > 8);
@@ -100,8 +100,8 @@ TEST_CASE("bls policies learn from relabelled attempts and the frozen one does n
 }
 
 TEST_CASE("the bls policy's step follows its prediction and is clipped") {
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::Bls;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::Bls;
   spec.max_correction_m = 0.001;
   BlsPolicy p(spec, 1);
   p.calibrate(calibration(8, 0.002));
@@ -117,8 +117,8 @@ TEST_CASE("a bls correction that turns back is shortened: a bisection, not an os
   // A frozen model calibrated to twice the true distance (the overshoot measured near the hole) jumps from
   // +1.5 mm to -1.5 mm and back for ever; clipping each reversal to half the previous step lands inside the
   // 1 mm capture radius.
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::BlsFrozen;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::BlsFrozen;
   const auto attemptsToHole = [&](double ratio) {
     spec.reversal_step_ratio = ratio;
     BlsPolicy p(spec, 1);
@@ -152,7 +152,7 @@ static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directio
   // 100 eps kappa(A~)^2. (Between them, at 3e-3 or 1e-4, it is off by ~0.1: the recursion stores a, not
   // a P, for second-branch rows, so its later c = a - a P is taken against P = A+ A of a matrix that differs
   // from A~ by those rows' c; exact only while such c are 0 or no later row adds a direction.)
-  const auto experiment = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json");
+  const auto experiment = tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json");
   bls::Config config = experiment.policy.bls;
   config.update = bls::UpdateMethod::greville;
   config.ridge = 0.0;  // Greville keeps A+ (no ridge): the initial weights must be A+ Y as well
@@ -231,8 +231,8 @@ TEST_CASE("greville row updates on peg-ring shaped data keep the exact pseudo-in
 }
 
 TEST_CASE("the search disk keeps the next point within search_radius_m of the start; off, it does not") {
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::BlsFrozen;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::BlsFrozen;
   spec.reversal_step_ratio = 1.0;
   spec.search_radius_m = 0.001;
   auto samples = calibration(8, 0.002);
@@ -249,8 +249,8 @@ TEST_CASE("the search disk keeps the next point within search_radius_m of the st
       CHECK((next - start).norm() <= 0.001 + 1e-15);
     else
       CHECK((next - start).norm() > 0.002);
-    tasks::PolicySpec tspec = spec;
-    tspec.type = tasks::PolicyType::TorqueDirection;
+    tasks::peg_ring::PolicySpec tspec = spec;
+    tspec.type = tasks::peg_ring::PolicyType::TorqueDirection;
     tspec.torque_step_m = 0.004;
     auto t = makePolicy(tspec, 1);
     t->calibrate(samples);

@@ -1,8 +1,10 @@
 #pragma once
 // A minimal, valid experiment in a temp dir (world, tree and skill files exist), for parser tests.
 #include <string>
+#include <vector>
 
 #include "support/temp_dir.hpp"
+#include "tasks/peg_ring/spec.hpp"
 
 namespace tasks_test {
 
@@ -23,6 +25,11 @@ inline std::string writeExperiment(const test_support::TempDir& dir, const std::
   dir.write("tree.xml", "<root BTCPP_format=\"4\"/>");
   for (const char* s : {"s1.json", "s2.json", "s3.json"}) dir.write(s, "{}");
   return dir.write("exp.json", minimalExperimentJson(extra));
+}
+
+/// The experiment document alone (header and peg-ring section): the companions above are placeholders.
+inline tasks::peg_ring::PegRingSpec loadDocument(const std::string& path, const std::vector<std::string>& sets = {}) {
+  return tasks::peg_ring::parsePegRingDocument(tasks::loadExperimentSource(path, sets));
 }
 
 }  // namespace tasks_test

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/random.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/bls_policy.hpp"
 
 using namespace tasks::peg_ring;
@@ -125,8 +125,8 @@ TEST_CASE("a bls policy with contact_polar learns a lever-to-offset map from rel
     w << f, (kTip + c).cross(f);
     return w;
   };
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::BlsFrozen;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::BlsFrozen;
   spec.inputs = "contact_polar";
   spec.bls.feature_windows = 4;
   spec.bls.nodes_per_window = 6;

@@ -6,9 +6,8 @@
 // corrupted: locating reads only the robot's kinematics and its sensor.
 #include <catch2/catch.hpp>
 
-#include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/policy.hpp"
 
@@ -27,13 +26,10 @@ struct Located {
 
 /// One guarded descent at `offset_m` from the ring's centre, then locating; `tamper` corrupts the ground
 /// truth of the world before anything runs.
-Located insertAndLocate(const tasks::ExperimentSpec& spec, const Eigen::Vector2d& offset_m, bool tamper) {
-  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
-  const Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")),
-                      dmp::readSkillFile(spec.skill_paths.at("descend")),
-                      dmp::readSkillFile(spec.skill_paths.at("retract"))};
+Located insertAndLocate(const tasks::peg_ring::PegRingSpec& spec, const Eigen::Vector2d& offset_m, bool tamper) {
+  const sim::WorldSpec& world_spec = spec.world;
   auto policy = makePolicy(spec.policy, 1);
-  PegRingContext ctx(spec, world_spec, skills, *policy);
+  PegRingContext ctx(spec, world_spec, spec.skills, *policy);
   ctx.setWorld(std::make_unique<sim::World>(world_spec, 7));
   const Eigen::Vector2d centre = ctx.world().evaluationTruth().ring_pose.translation().head<2>();
   if (tamper)
@@ -63,14 +59,14 @@ Located insertAndLocate(const tasks::ExperimentSpec& spec, const Eigen::Vector2d
   return out;
 }
 
-tasks::ExperimentSpec locateSpec(std::vector<std::string> extra = {}) {
+tasks::peg_ring::PegRingSpec locateSpec(std::vector<std::string> extra = {}) {
   // The paper regime's experiment (datasheet sensor, noise and drifting bias), without the robot's unknown
   // grasp and repeatability errors: with them the centre is found in the robot's belief, off the true one by
   // exactly those errors (up to 0.13 mm), which is what the labels need but not what this test measures.
   std::vector<std::string> overrides = {"policy.relabel=located_centre", "policy.type=torque_direction",
                                         "robot.repeatability_m=0", "robot.grasp_offset_m=0", "robot.grasp_tilt_rad=0"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring_paper.json", overrides);
+  return tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring_paper.json", overrides);
 }
 
 // Offsets inside the region from which the descent slides into the hole (up to about 1.1 mm).

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "common/random.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/bls_policy.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/summary.hpp"
@@ -19,13 +19,13 @@ constexpr int kHeldOutInsertions = 80;  // the held-out check's frozen run
 constexpr int kLearnedFrom = 50;        // it learns insertions [0, 50) and tests on [50, 80)
 
 struct ShortRun {
-  tasks::ExperimentSpec spec;
+  tasks::peg_ring::PegRingSpec spec;
   RunLog log;
 };
 
 ShortRun makeRun(const std::string& policy, int insertions = kInsertions) {
   ShortRun r;
-  r.spec = tasks::loadExperimentSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+  r.spec = tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
                                      {"trials.insertions=" + std::to_string(insertions), "table.checkpoints=[0]",
                                       "table.window=" + std::to_string(insertions), "policy.type=" + policy});
   runPegRing(r.spec, policy, 1,
@@ -64,7 +64,7 @@ std::vector<AttemptObservation> observations(const TrialRecord& t) {
 
 TEST_CASE("the depth success rule ignores the wrench and agrees with the ground truth on every attempt") {
   // h2 = 1 mN: under the force rule almost nothing would count as inserted. The depth rule does not read it.
-  tasks::ExperimentSpec spec = tasks::loadExperimentSpec(
+  tasks::peg_ring::PegRingSpec spec = tasks::peg_ring::loadPegRingSpec(
       std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
       {"trials.insertions=12", "table.checkpoints=[0]", "table.window=12", "policy.type=bls_frozen",
        "sensing.success_rule=depth", "sensing.success_threshold_n=0.001"});
@@ -144,7 +144,7 @@ TEST_CASE("peg ring run learns exactly the relabelled attempts") {
 // wrench carries more (a cubic polynomial fitted on other seeds' ~1000 attempts: 0.42 mm), but ~40
 // samples teach no regressor more than the 8 calibration probes do (cubic 2.6 mm, linear 1.29 mm); ~100
 // teach a cubic 0.80 mm.
-static void checkHeldOutGain(tasks::PolicyType update) {
+static void checkHeldOutGain(tasks::peg_ring::PolicyType update) {
   const auto& run = frozenRun();
   auto spec = run.spec.policy;
   spec.type = update;
@@ -163,15 +163,15 @@ static void checkHeldOutGain(tasks::PolicyType update) {
       ++n;
     }
   REQUIRE(n >= 30);
-  INFO(tasks::policyTypeName(update) << ": " << n << " held-out attempts; mean error frozen " << before / n * 1e3 << " mm, learned "
+  INFO(tasks::peg_ring::policyTypeName(update) << ": " << n << " held-out attempts; mean error frozen " << before / n * 1e3 << " mm, learned "
               << after / n * 1e3 << " mm");
   CHECK(after < before);
 }
 
 TEST_CASE("peg ring bls_rr updates reduce the prediction error on attempts not learned from") {
-  checkHeldOutGain(tasks::PolicyType::BlsRecursiveRidge);
+  checkHeldOutGain(tasks::peg_ring::PolicyType::BlsRecursiveRidge);
 }
 
 TEST_CASE("peg ring greville updates reduce the prediction error on attempts not learned from") {
-  checkHeldOutGain(tasks::PolicyType::Bls);
+  checkHeldOutGain(tasks::peg_ring::PolicyType::Bls);
 }

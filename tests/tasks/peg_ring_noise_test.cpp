@@ -11,7 +11,7 @@
 // (sensing.success_depth_m) removes: with it set to 0 the last check fails.
 #include <catch2/catch.hpp>
 
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/summary.hpp"
 
@@ -19,7 +19,7 @@ using namespace tasks::peg_ring;
 
 TEST_CASE("peg ring sensing survives unfiltered noise of 1 N and 0.03 N m") {
   constexpr int kInsertions = 20;
-  const auto spec = tasks::loadExperimentSpec(
+  const auto spec = tasks::peg_ring::loadPegRingSpec(
       std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
       {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
        "table.window=" + std::to_string(kInsertions), "world.sensor.force_noise_std_n=1.0",

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/reference_policies.hpp"
 
 using namespace tasks::peg_ring;
@@ -22,8 +22,8 @@ Wrench rimWrench(const Eigen::Vector2d& e, double mount_rad) {
 }  // namespace
 
 TEST_CASE("torque_direction steps its fixed distance towards the hole for any torque convention") {
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::TorqueDirection;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::TorqueDirection;
   spec.torque_step_m = 0.0025;
   for (const double mount : {-M_PI / 2, 0.3, M_PI / 2, 2.9}) {
     INFO("mount " << mount);
@@ -50,8 +50,8 @@ TEST_CASE("torque_direction steps its fixed distance towards the hole for any to
 
 TEST_CASE("the oracle goes to the true centre and only it is given the truth") {
   Eigen::Vector2d centre(0.51, -0.02);
-  tasks::PolicySpec spec;
-  spec.type = tasks::PolicyType::Oracle;
+  tasks::peg_ring::PolicySpec spec;
+  spec.type = tasks::peg_ring::PolicyType::Oracle;
   CHECK_THROWS_AS(makePolicy(spec, 1), std::logic_error);
   auto p = makePolicy(spec, 1, [&centre] { return centre; });
   CHECK(std::string(p->name()) == "oracle");

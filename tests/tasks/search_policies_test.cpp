@@ -39,7 +39,7 @@ TEST_CASE("spiral with pitch and step at the clearance leaves no hole of the dis
 }
 
 TEST_CASE("spiral policy restarts after covering the search disk") {
-  tasks::PolicySpec spec;
+  tasks::peg_ring::PolicySpec spec;
   spec.search_radius_m = 0.002;
   tasks::peg_ring::SpiralPolicy policy(spec);
   policy.beginInsertion({0.1, 0.2});
@@ -49,7 +49,7 @@ TEST_CASE("spiral policy restarts after covering the search disk") {
 }
 
 TEST_CASE("random probing is uniform over the uncertainty disk and reproducible by seed") {
-  tasks::PolicySpec spec;
+  tasks::peg_ring::PolicySpec spec;
   spec.search_radius_m = 0.005;
   tasks::peg_ring::RandomPolicy a(spec, 42), b(spec, 42), c(spec, 43);
   const Eigen::Vector2d centre(0.3, -0.1);

@@ -37,7 +37,7 @@ RunLog syntheticRun(std::uint64_t seed, int insertions) {
 
 TEST_CASE("table entries are seed means of window means with a t interval") {
   test_support::TempDir dir;
-  auto spec = tasks::loadExperimentSpec(tasks_test::writeExperiment(dir));
+  auto spec = tasks_test::loadDocument(tasks_test::writeExperiment(dir));
   spec.table.checkpoints = {0, 3, 10};
   spec.table.window = 4;
   GroupRuns g{"spiral", {}, {}};

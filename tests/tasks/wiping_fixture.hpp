@@ -8,7 +8,7 @@
 #include "dmp/min_jerk.hpp"
 #include "dmp/skill_file.hpp"
 #include "support/temp_dir.hpp"
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 namespace wiping_test {
 

@@ -3,7 +3,7 @@
 // fooled. Metrics keep the real truth.
 #include <catch2/catch.hpp>
 
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 #include "wiping_fixture.hpp"
 
 namespace {
@@ -24,7 +24,7 @@ WipingTrialOptions tampered() {
 }  // namespace
 
 TEST_CASE("wiping with the camera cleans the table when the truth is garbage", "[wiping][perception]") {
-  const auto spec = loadWipingExperiment(wiping_test::sourcePath("experiments/wiping/nominal.json"));
+  const auto spec = loadWipingSpec(wiping_test::sourcePath("experiments/wiping/nominal.json"));
   REQUIRE(spec.perception.source == PerceptionSource::camera);
   const WipingRunResult r = runWipingTrial(spec, 1, tampered());
   INFO(resultToJson(r).dump());
@@ -41,7 +41,7 @@ TEST_CASE("wiping with the oracle is fooled by garbage truth (the tamper reaches
   const auto path = wiping_test::writeExperiment(dir, skills, R"("perception": {"source": "oracle"})");
   const std::vector<std::string> strip = {"world.parts.count=4", "world.parts.region_min_m=[0.42,-0.02]",
                                           "world.parts.region_max_m=[0.58,0.02]", "max_sim_time_s=30"};
-  const auto spec = loadWipingExperiment(path, strip);
+  const auto spec = loadWipingSpec(path, strip);
   const WipingRunResult honest = runWipingTrial(spec, 1);
   CHECK(honest.success);
   const WipingRunResult fooled = runWipingTrial(spec, 1, tampered());
@@ -61,7 +61,7 @@ TEST_CASE("wiping rejects a camera perception on a world without a camera", "[wi
   experiment["world"] = world_path;
   const std::string path = dir.write("blind_experiment.json", experiment.dump());
   try {
-    loadWipingExperiment(path);
+    loadWipingSpec(path);
     FAIL("expected an InputError");
   } catch (const common::InputError& e) {
     CHECK_THAT(std::string(e.what()), Catch::Contains("camera"));

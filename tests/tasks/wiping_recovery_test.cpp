@@ -2,7 +2,7 @@
 // the pad back, the same stroke resumes and completes. A narrow strip of parts keeps it to one lane.
 #include <catch2/catch.hpp>
 
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 #include "wiping_fixture.hpp"
 
 namespace {
@@ -19,7 +19,7 @@ WipingRunResult runStrip(const std::string& disturbances, std::uint64_t seed = 1
   // hidden beside the pad (masked with it) and a landing can catch one, a second recovery (results README).
   const auto path = wiping_test::writeExperiment(
       dir, skills, R"("perception": {"source": "oracle"}, "disturbances": )" + disturbances);
-  return runWipingTrial(loadWipingExperiment(path, kStrip), seed);
+  return runWipingTrial(loadWipingSpec(path, kStrip), seed);
 }
 
 }  // namespace

@@ -4,13 +4,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 #include "wiping_fixture.hpp"
 
 TEST_CASE("wiping the rotated experiment cleans the table", "[wiping]") {
   using namespace tasks::wiping;
-  const auto spec = loadWipingExperiment(wiping_test::sourcePath("experiments/wiping/rotated.json"));
-  const WipingRunResult r = runWipingTrial(spec, spec.first_seed);
+  const auto spec = loadWipingSpec(wiping_test::sourcePath("experiments/wiping/rotated.json"));
+  const WipingRunResult r = runWipingTrial(spec, spec.header.seeds.first);
   INFO(resultToJson(r).dump());
   CHECK(r.success);
   CHECK(r.parts_in_zone == r.parts);

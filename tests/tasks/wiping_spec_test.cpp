@@ -1,7 +1,7 @@
 // Bad wiping experiment files: one clear InputError naming the file and the key.
 #include <catch2/catch.hpp>
 
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 #include "wiping_fixture.hpp"
 
 namespace {
@@ -11,7 +11,7 @@ std::string errorOf(const std::string& extra, const std::vector<std::string>& se
   const auto skills = wiping_test::writeSkills(dir);
   const auto path = wiping_test::writeExperiment(dir, skills, extra);
   try {
-    tasks::wiping::loadWipingExperiment(path, sets);
+    tasks::wiping::loadWipingSpec(path, sets);
   } catch (const common::InputError& e) {
     return e.what();
   }
@@ -23,7 +23,7 @@ std::string errorOf(const std::string& extra, const std::vector<std::string>& se
 TEST_CASE("wiping experiment files parse with defaults", "[wiping]") {
   test_support::TempDir dir;
   const auto skills = wiping_test::writeSkills(dir);
-  const auto spec = tasks::wiping::loadWipingExperiment(wiping_test::writeExperiment(dir, skills));
+  const auto spec = tasks::wiping::loadWipingSpec(wiping_test::writeExperiment(dir, skills));
   CHECK(spec.force.contact_force_n == 10.0);
   CHECK(spec.motion.transfer_height_scale == 2.0);
   CHECK(spec.disturbances.empty());

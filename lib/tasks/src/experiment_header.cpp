@@ -92,7 +92,7 @@ std::vector<SweepAxis> parseSweep(const common::JsonReader& parent) {
 }  // namespace
 
 ExperimentHeader parseExperimentHeader(const common::JsonReader& r, const ExperimentSource& source,
-                                       const HeaderRules& rules, int default_seed_count) {
+                                       const HeaderRules& rules) {
   ExperimentHeader h;
   h.path = source.path;
   if (r.string("kind") != "experiment") throw r.error("kind", "expected \"experiment\"");
@@ -101,16 +101,20 @@ ExperimentHeader parseExperimentHeader(const common::JsonReader& r, const Experi
     throw r.error("name", "expected a non-empty name without spaces or slashes (it names result files)");
   h.description = r.string("description", "");
   h.task = r.string("task");
+  if (h.task != rules.task) throw r.error("task", "expected \"" + rules.task + "\"");
   r.string("world");  // resolved by loadExperimentSource
   if (r.has("world_overrides")) r.strings("world_overrides");  // applied by loadExperimentSource
   h.world_path = source.world_path;
-  if (rules.tree) h.tree_path = existingFile(r, source.path, "tree");
+  if (rules.tree) {
+    h.tree_path = existingFile(r, source.path, "tree");
+    h.bt_rate_hz = r.inRange("bt_rate_hz", 1.0, 10000.0, h.bt_rate_hz);
+  }
   if (!rules.skill_roles.empty()) {
     const auto skills = r.object("skills");
     for (const auto& role : rules.skill_roles) h.skill_paths[role] = existingFile(skills, source.path, role);
     skills.finish();
   }
-  h.seeds.count = default_seed_count;
+  h.seeds.count = rules.default_seed_count;
   if (r.has("seeds")) {
     const auto seeds = r.object("seeds");
     h.seeds.first = static_cast<std::uint64_t>(seeds.integerInRange("first", 0, kMaxSeed, 1));
@@ -118,6 +122,8 @@ ExperimentHeader parseExperimentHeader(const common::JsonReader& r, const Experi
     seeds.finish();
   }
   if (r.has("sweep")) h.sweep = parseSweep(r);
+  h.experiment_document = source.experiment;
+  h.world_document = source.world;
   return h;
 }
 

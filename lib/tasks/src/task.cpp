@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <map>
 
+#include "bt/factory.hpp"
 #include "common/input_error.hpp"
 #include "tasks/peg_ring/task.hpp"
 #include "tasks/task.hpp"
@@ -21,6 +22,8 @@ std::map<std::string, std::shared_ptr<const Task>>& registry() {
 }
 
 }  // namespace
+
+void Task::registerNodes(bt::Factory&) const {}
 
 std::string runId(const std::string& group, std::uint64_t seed) {
   constexpr std::size_t kMaxGroupChars = 96;

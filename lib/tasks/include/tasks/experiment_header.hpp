@@ -1,10 +1,12 @@
 #pragma once
 // What every experiment file has in common, whatever its task (kind "experiment"):
 //
-//   kind "experiment", name, description, task, world, tree, skills{role: path}, seeds{first, count}, sweep
+//   kind "experiment", name, description, task, world, world_overrides, tree, bt_rate_hz, skills{role: path},
+//   seeds{first, count}, sweep
 //
-// parsed here once, with one set of limits, by every task's parser (tasks/task.hpp); the rest of the document
-// belongs to the task. Paths are relative to the experiment file's folder. `--set key=value` overrides apply to
+// parsed here once, with one set of limits, for every task (tasks/task.hpp); the rest of the document is the
+// task's section, which only its task reads (tasks/<task>/spec.hpp). A key every experiment may have is added
+// here and nowhere else. Paths are relative to the experiment file's folder. `--set key=value` overrides apply to
 // the experiment document, and those under `world.` to the world file's document, before anything is validated,
 // so an override is checked exactly like a value in the file.
 #include <cstdint>
@@ -47,11 +49,14 @@ struct SweepAxis {
   std::vector<common::Json> values;
 };
 
-/// What the header must hold: the skill roles of the task (exactly these keys under "skills"; none: no
-/// "skills" key), and whether the task runs a behavior tree.
+/// What the header must hold for one task: its "task" value, its skill roles (exactly these keys under
+/// "skills"; none: no "skills" key), whether it runs a behavior tree (then "tree" and "bt_rate_hz"), and the
+/// seed count when the file gives none.
 struct HeaderRules {
+  std::string task;
   std::vector<std::string> skill_roles;
   bool tree = true;
+  int default_seed_count = 10;
 };
 
 struct ExperimentHeader {
@@ -61,15 +66,18 @@ struct ExperimentHeader {
   std::string task;
   std::string world_path;
   std::string tree_path;                           ///< resolved; empty when the task has no tree
+  double bt_rate_hz = 100.0;                       ///< the tree's tick rate (tasks with a tree)
   std::map<std::string, std::string> skill_paths;  ///< role -> resolved path (each file exists)
   SeedsSpec seeds;
   std::vector<SweepAxis> sweep;  ///< sorted by key (common::Json keeps keys sorted; see expandSweep)
+  common::Json experiment_document;  ///< after overrides: the config echo of summary.json
+  common::Json world_document;       ///< after overrides; parsed by lib/sim (sim::parseWorldSpec)
 };
 
-/// Reads the header's keys through `r` (so r.finish() counts them as known) and checks that the files exist.
-/// `default_seed_count` is the count when the file gives no seeds. Throws common::InputError naming the key.
+/// Reads the header's keys through `r` (a reader of source.experiment, so r.finish() counts them as known)
+/// and checks that the files exist. Throws common::InputError naming the key.
 ExperimentHeader parseExperimentHeader(const common::JsonReader& r, const ExperimentSource& source,
-                                       const HeaderRules& rules, int default_seed_count = 10);
+                                       const HeaderRules& rules);
 
 /// The experiment's "task" (InputError naming the file if it is missing or not a string).
 std::string experimentTask(const ExperimentSource& source);

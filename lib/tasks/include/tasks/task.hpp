@@ -22,9 +22,14 @@
 #include "tasks/experiment_header.hpp"
 #include "tasks/recording/record_selection.hpp"
 
+namespace bt {
+class Factory;
+}
+
 namespace tasks {
 
-/// One group's validated experiment, owned by its task (a task casts it back to its own type).
+/// One group's validated experiment: the header every experiment has, parsed once (experiment_header.hpp);
+/// a task derives its spec from this one with its own section (PegRingSpec, WipingSpec) and casts it back.
 struct TaskSpec {
   virtual ~TaskSpec() = default;
   ExperimentHeader header;
@@ -73,7 +78,12 @@ class Task {
 
   /// Parses and validates one sweep point completely: the document, its world, tree, skills and every file it
   /// names, so that a batch whose every group parsed cannot fail on its input later. Throws common::InputError.
+  /// What it loads stays in the spec for the runs (forked children share it): a run parses no file again.
   virtual std::shared_ptr<const TaskSpec> parse(const ExperimentSource& source) const = 0;
+  /// Registers the task's behavior-tree leaves without a live context (built, never ticked): the same
+  /// registration its run makes with the context, so a tree that builds here is one the run can build. parse
+  /// checks the experiment's tree against these nodes and no other task's. None by default (no tree).
+  virtual void registerNodes(bt::Factory& factory) const;
   /// The group name without a sweep (a column header of the table).
   virtual std::string defaultGroupName(const TaskSpec& spec) const = 0;
   /// Trial records a complete run writes.

@@ -7,7 +7,7 @@
 
 namespace tasks::peg_ring {
 
-PegRingContext::PegRingContext(const ExperimentSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills,
+PegRingContext::PegRingContext(const PegRingSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills,
                                Policy& policy)
     : spec_(spec),
       world_spec_(world_spec),

@@ -6,7 +6,6 @@
 #include "bt/factory.hpp"
 #include "bt/trace.hpp"
 #include "common/random.hpp"
-#include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/nodes.hpp"
@@ -20,16 +19,6 @@ namespace {
 constexpr std::uint64_t kPolicyStream = 1, kCalibrationStream = 2, kCalibrationGraspStream = 3,
                         kCalibrationRobotStream = 4, kTrialWorldStream = 1000000, kTrialOffsetStream = 2000000,
                         kTrialGraspStream = 3000000, kTrialRobotStream = 4000000;
-
-int stepsPerTick(const ExperimentSpec& spec, const sim::WorldSpec& world) {
-  const double ratio = 1.0 / (spec.bt_rate_hz * world.dt_s);
-  const long r = std::lround(ratio);
-  if (r < 1 || std::abs(ratio - static_cast<double>(r)) > 1e-6 * ratio)
-    throw common::InputError({spec.path, 0, 0, "bt_rate_hz"},
-                             "the BT period must be a whole number of physics steps (dt_s = " +
-                                 std::to_string(world.dt_s) + ")");
-  return static_cast<int>(r);
-}
 
 // One guarded descent at `xy` in a fresh world, outside the tree: the calibration's measurement.
 Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec, std::uint64_t world_seed,
@@ -50,7 +39,7 @@ Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec,
 }
 
 // The header of a recorded trial: the scene, the run's setup, the trial's record and its tick trace.
-common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, const sim::World& world,
+common::Json recordingHeader(const PegRingSpec& spec, const RunHeader& run, const sim::World& world,
                              const bt::Tree& tree, const bt::TickTrace& trace, const TrialRecord& rec) {
   return {{"task", "peg_ring"},
           {"experiment", run.experiment},
@@ -71,7 +60,7 @@ common::Json recordingHeader(const ExperimentSpec& spec, const RunHeader& run, c
 
 Eigen::Vector2d trueCentre(sim::World& world) { return world.groundTruth().ring_pose.translation().head<2>(); }
 
-void applyDisturbances(PegRingContext& ctx, const ExperimentSpec& spec, const sim::WorldSpec& world_spec,
+void applyDisturbances(PegRingContext& ctx, const PegRingSpec& spec, const sim::WorldSpec& world_spec,
                        std::uint64_t world_seed, int insertion, int attempt, TrialRecord& rec) {
   for (const auto& d : spec.disturbances) {
     if (d.type == DisturbanceSpec::Type::SensorDrift) continue;  // continuous, applied by the context
@@ -98,7 +87,7 @@ void applyDisturbances(PegRingContext& ctx, const ExperimentSpec& spec, const si
 
 }  // namespace
 
-Grasp sampleGrasp(const RobotSpec& spec, std::uint64_t seed) {
+Grasp sampleGrasp(const RobotErrorSpec& spec, std::uint64_t seed) {
   common::Random rng(seed);
   const Eigen::Vector2d offset = rng.inDisk(spec.grasp_offset_m);
   const double tilt = spec.grasp_tilt_rad * rng.uniform();
@@ -113,12 +102,10 @@ Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t
   return r * rng.unitCircle();
 }
 
-RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
+RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uint64_t seed,
                      const RunCallbacks& callbacks) {
-  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
-  const int steps_per_tick = stepsPerTick(spec, world_spec);
-  Skills skills{dmp::readSkillFile(spec.skill_paths.at("transfer")), dmp::readSkillFile(spec.skill_paths.at("descend")),
-                dmp::readSkillFile(spec.skill_paths.at("retract"))};
+  const sim::WorldSpec& world_spec = spec.world;  // parsed once, with the skills, when the batch was planned
+  const int steps_per_tick = stepsPerTick(spec.header, world_spec);
   // Only `oracle` is handed the ground truth (the ring's true centre in the trial's current world).
   PegRingContext* live = nullptr;
   // The tool transform the robot knows from its tool description (the tip in the sensor frame), for the
@@ -127,15 +114,15 @@ RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::
   policy_spec.tool_tip_in_sensor_m =
       sim::World(world_spec, common::mixSeed(seed, kCalibrationStream)).flangeToToolTip().translation();
   auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live] { return trueCentre(live->world()); });
-  PegRingContext ctx(spec, world_spec, skills, *policy);
+  PegRingContext ctx(spec, world_spec, spec.skills, *policy);
   live = &ctx;
   bt::Factory factory;
   registerPegRingNodes(factory, &ctx);
-  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
+  bt::Tree tree = factory.createTreeFromFile(spec.header.tree_path);
   tree.setClock([&ctx] { return ctx.now(); });
 
   RunHeader header;
-  header.experiment = spec.name;
+  header.experiment = spec.header.name;
   header.group = group;
   header.seed = seed;
   header.run_id = runId(group, seed);

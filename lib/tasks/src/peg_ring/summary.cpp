@@ -59,7 +59,7 @@ double firstPointError(const TrialRecord& t) {
   return (a.next_point_m - a.ring_center_m).norm();
 }
 
-Json groupSummary(const ExperimentSpec& spec, const GroupRuns& g) {
+Json groupSummary(const PegRingSpec& spec, const GroupRuns& g) {
   Json seeds = Json::array();
   long long trials = 0, errors = 0, successes = 0, inserted = 0, steps = 0;
   double sim_time = 0;
@@ -144,7 +144,7 @@ DetectionCounts countDetections(const std::vector<RunLog>& runs) {
   return d;
 }
 
-Json summarize(const ExperimentSpec& spec, const std::vector<GroupRuns>& groups) {
+Json summarize(const PegRingSpec& spec, const std::vector<GroupRuns>& groups) {
   Json gs = Json::array();
   for (const auto& g : groups) gs.push_back(groupSummary(spec, g));
   Json paper_cp = Json::array(), paper_mean = Json::array();
@@ -153,11 +153,11 @@ Json summarize(const ExperimentSpec& spec, const std::vector<GroupRuns>& groups)
     paper_mean.push_back(kPaperMeanAttempts[i]);
   }
   return {{"kind", "result"},
-          {"experiment", spec.name},
-          {"task", spec.task},
+          {"experiment", spec.header.name},
+          {"task", spec.header.task},
           {"disturbance_profile", spec.disturbance_profile},
           {"statistics", "mean across seeds; ci95 = two-sided 95% Student-t interval over per-seed window means"},
-          {"config", {{"experiment", spec.experiment_document}, {"world", spec.world_document}}},
+          {"config", {{"experiment", spec.header.experiment_document}, {"world", spec.header.world_document}}},
           {"groups", gs},
           {"paper", {{"checkpoints", paper_cp}, {"mean_attempts", paper_mean}}}};
 }

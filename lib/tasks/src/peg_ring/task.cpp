@@ -1,19 +1,17 @@
 #include "tasks/peg_ring/task.hpp"
 
-#include "bt/factory.hpp"
-#include "dmp/skill_file.hpp"
-#include "sim/world_spec.hpp"
-#include "tasks/node_registry.hpp"
+#include "tasks/peg_ring/nodes.hpp"
 #include "tasks/peg_ring/record_json.hpp"
 #include "tasks/peg_ring/report.hpp"
 #include "tasks/peg_ring/run.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/summary.hpp"
 #include "tasks/recording/trial_files.hpp"
 
 namespace tasks::peg_ring {
 namespace {
 
-const ExperimentSpec& specOf(const TaskSpec& s) { return static_cast<const PegRingSpec&>(s).spec; }
+const PegRingSpec& specOf(const TaskSpec& s) { return static_cast<const PegRingSpec&>(s); }
 
 class PegRingTask final : public Task {
  public:
@@ -21,21 +19,9 @@ class PegRingTask final : public Task {
   std::string summaryKind() const override { return "result"; }
 
   std::shared_ptr<const TaskSpec> parse(const ExperimentSource& source) const override {
-    auto out = std::make_shared<PegRingSpec>();
-    out->spec = parseExperimentSpec(source);
-    const ExperimentSpec& s = out->spec;
-    // The world must be a ring and a peg (pointed at the tabletop, every trial would run and fail).
-    const sim::WorldSpec world = sim::parseWorldSpec(s.world_document, s.world_path);
-    if (!world.ring) throw common::InputError({s.world_path, 0, 0, "ring"}, "the peg_ring task needs a ring");
-    if (world.tool.type != sim::ToolType::peg)
-      throw common::InputError({s.world_path, 0, 0, "tool.type"}, "the peg_ring task needs \"peg\"");
-    for (const auto& [role, skill] : s.skill_paths) dmp::readSkillFile(skill);
-    bt::Factory factory;
-    registerTaskNodes(factory);
-    factory.createTreeFromFile(s.tree_path);
-    out->header = {s.path, s.name, s.description, s.task, s.world_path, s.tree_path, s.skill_paths, s.seeds, s.sweep};
-    return out;
+    return std::make_shared<PegRingSpec>(parsePegRingSpec(source));
   }
+  void registerNodes(bt::Factory& factory) const override { registerPegRingNodes(factory, nullptr); }
 
   std::string defaultGroupName(const TaskSpec& spec) const override {
     return policyTypeName(specOf(spec).policy.type);

@@ -6,11 +6,10 @@
 #include <iomanip>
 #include <sstream>
 
-#include "bt/factory.hpp"
-#include "dmp/skill_file.hpp"
 #include "tasks/recording/trial_files.hpp"
-#include "tasks/wiping/wiping_nodes.hpp"
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/nodes.hpp"
+#include "tasks/wiping/run.hpp"
+#include "tasks/wiping/spec.hpp"
 #include "tasks/wiping/wiping_table.hpp"
 
 namespace tasks::wiping {
@@ -19,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using common::Json;
 
-const WipingExperimentSpec& specOf(const TaskSpec& s) { return static_cast<const WipingTaskSpec&>(s).spec; }
+const WipingSpec& specOf(const TaskSpec& s) { return static_cast<const WipingSpec&>(s); }
 
 // A run log: the header record, the result record (null until written), whether the last line was torn.
 struct Log {
@@ -213,26 +212,11 @@ class WipingTask final : public Task {
   std::string summaryKind() const override { return "wiping_summary"; }
 
   std::shared_ptr<const TaskSpec> parse(const ExperimentSource& source) const override {
-    auto out = std::make_shared<WipingTaskSpec>();
-    out->spec = parseWipingExperiment(source);
-    const WipingExperimentSpec& s = out->spec;
-    // Skills 1 and 2 move in 3-D; the stroke may be planar.
-    for (const auto& [p, min_dimension] :
-         {std::pair{s.skill1_path, 3}, std::pair{s.skill2_path, 3}, std::pair{s.skill3_path, 2}}) {
-      const dmp::SkillSpec skill = dmp::readSkillFile(p);
-      if (skill.dimension() < min_dimension || skill.dimension() > 3)
-        throw common::InputError({p, 0, 0, "dimension"}, "the wiping task needs a " +
-                                                             std::string(min_dimension == 3 ? "3-D" : "2-D or 3-D") +
-                                                             " skill here");
-    }
-    bt::Factory factory;
-    registerWipingNodes(factory, nullptr);  // validation only: built, never ticked
-    factory.createTreeFromFile(s.tree_path);
-    out->header = s.header;
-    return out;
+    return std::make_shared<WipingSpec>(parseWipingSpec(source));
   }
+  void registerNodes(bt::Factory& factory) const override { registerWipingNodes(factory, nullptr); }
 
-  std::string defaultGroupName(const TaskSpec& spec) const override { return specOf(spec).name; }
+  std::string defaultGroupName(const TaskSpec& spec) const override { return spec.header.name; }
   int trialsPerRun(const TaskSpec&) const override { return 1; }
   std::vector<std::string> runFileSuffixes() const override { return {".jsonl", "-path.csv", "-parts.csv"}; }
 
@@ -268,17 +252,17 @@ class WipingTask final : public Task {
   }
 
   Json summarize(const TaskSpec& base, const std::vector<GroupLogs>& groups) const override {
-    const WipingExperimentSpec& spec = specOf(base);
+    const WipingSpec& spec = specOf(base);
     Json out = Json::array();
     for (const auto& g : groups) out.push_back(groupSummary(g));
     return {{"kind", "wiping_summary"},
-            {"experiment", spec.name},
-            {"description", spec.description},
+            {"experiment", spec.header.name},
+            {"description", spec.header.description},
             {"perception", spec.perception.source == PerceptionSource::camera
                                ? "camera: parts detected in the world's depth images; truth only for metrics"
                                : "oracle: part positions read from the simulator's truth (an upper bound)"},
             {"groups", out},
-            {"config", spec.experiment_document}};
+            {"config", spec.header.experiment_document}};
   }
 
   std::string table(const Json& summary, bool) const override {

@@ -10,7 +10,7 @@
 #include "common/path_probe.hpp"
 #include "tasks/gnuplot.hpp"
 #include "tasks/wiping/sweep_plan.hpp"
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 
 namespace tasks::wiping {
 namespace {

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 #include "tasks/wiping/wiping_table.hpp"
 
 namespace tasks::wiping {
@@ -56,11 +56,11 @@ std::string partsCsv(const WipingRunResult& r) {
 
 // The header carries what `harness plot` draws besides the CSVs (no paths: the bytes must not depend on
 // where the checkout lives).
-std::string runLog(const std::string& run_id, const std::string& group, const WipingExperimentSpec& spec,
+std::string runLog(const std::string& run_id, const std::string& group, const WipingSpec& spec,
                    const WipingRunResult& r) {
   std::ostringstream out;
   out << common::Json{{"record", "header"},
-                      {"experiment", spec.name},
+                      {"experiment", spec.header.name},
                       {"task", "wiping"},
                       {"group", group},
                       {"run_id", run_id},
@@ -122,7 +122,7 @@ common::Json resultToJson(const WipingRunResult& r) {
 }
 
 void writeRunFiles(const std::string& out_dir, const std::string& run_id, const std::string& group,
-                   const WipingExperimentSpec& spec, const WipingRunResult& r) {
+                   const WipingSpec& spec, const WipingRunResult& r) {
   const std::string base = (fs::path(out_dir) / "runs" / run_id).string();
   common::writeFileAtomic(base + "-path.csv", pathCsv(r));
   common::writeFileAtomic(base + "-parts.csv", partsCsv(r));

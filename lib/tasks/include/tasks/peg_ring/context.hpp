@@ -8,7 +8,7 @@
 #include "common/random.hpp"
 #include "dmp/skill_spec.hpp"
 #include "sim/world.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/guarded_motion.hpp"
 #include "tasks/peg_ring/policy.hpp"
 #include "tasks/peg_ring/records.hpp"
@@ -17,18 +17,11 @@
 
 namespace tasks::peg_ring {
 
-/// The three skills of the task (fitted DMPs from experiments/skills).
-struct Skills {
-  dmp::SkillSpec transfer;  ///< arc between insertion points at approach height
-  dmp::SkillSpec descend;   ///< vertical insertion
-  dmp::SkillSpec retract;   ///< back up to approach height
-};
-
 enum class DescentState { Running, ConcludedContact, ConcludedNoContact };
 
 class PegRingContext {
  public:
-  PegRingContext(const ExperimentSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills, Policy& policy);
+  PegRingContext(const PegRingSpec& spec, const sim::WorldSpec& world_spec, const Skills& skills, Policy& policy);
 
   // --- the world of the current trial (owned here; replaced per trial and by a ring bump) ---
   void setWorld(std::unique_ptr<sim::World> world);
@@ -39,7 +32,7 @@ class PegRingContext {
   double runTime() const { return run_time_offset_s_ + now(); }
   /// Starts a trial (or a calibration probe: record null). `robot_seed` feeds the arm's repeatability draws.
   void beginTrial(TrialRecord* record, std::uint64_t robot_seed);
-  /// How the peg sits in the gripper until the next call (robot model; see RobotSpec).
+  /// How the peg sits in the gripper until the next call (robot model; see RobotErrorSpec).
   void setGrasp(const Grasp& grasp);
   /// Puts the flange at rest where the robot believes the tip is above `xy` at approach height.
   void resetAbove(const Eigen::Vector2d& xy);
@@ -97,7 +90,7 @@ class PegRingContext {
 
   void setSuccessWrench(const Wrench& f_d) { success_wrench_ = f_d; }
   const Wrench& successWrench() const { return success_wrench_; }
-  const ExperimentSpec& spec() const { return spec_; }
+  const PegRingSpec& spec() const { return spec_; }
   const sim::WorldSpec& worldSpec() const { return world_spec_; }
   Policy& policy() { return policy_; }
   TrialRecord* record() { return record_; }
@@ -121,7 +114,7 @@ class PegRingContext {
   /// The force the wall puts on the tool against the probing direction (the guard's signal), in N.
   double locateGuardSignal() const;
 
-  const ExperimentSpec& spec_;
+  const PegRingSpec& spec_;
   const sim::WorldSpec& world_spec_;
   const Skills& skills_;
   Policy& policy_;

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/types.hpp"
 
 namespace tasks::peg_ring {

@@ -11,7 +11,7 @@
 #include <functional>
 #include <string>
 
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/records.hpp"
 #include "tasks/recording/record_selection.hpp"
 #include "tasks/recording/trial_recording.hpp"
@@ -41,12 +41,12 @@ struct RunTotals {
 /// Runs calibration and every trial, handing each record to the callbacks as soon as it is complete.
 /// Throws common::InputError for bad task input (unreadable skill, tree, world); physics blow-ups are
 /// recorded as the trial's error and the run goes on.
-RunTotals runPegRing(const ExperimentSpec& spec, const std::string& group, std::uint64_t seed,
+RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uint64_t seed,
                      const RunCallbacks& callbacks);
 
 /// A grasp error (robot model): offset uniform in the disk of spec.grasp_offset_m, tilt uniform in
 /// [0, spec.grasp_tilt_rad] about a uniformly random horizontal axis.
-Grasp sampleGrasp(const RobotSpec& spec, std::uint64_t seed);
+Grasp sampleGrasp(const RobotErrorSpec& spec, std::uint64_t seed);
 
 /// A point uniform in the annulus [r_min, r_max] ("area" density) or with uniform radius ("radius").
 Eigen::Vector2d sampleInitialOffset(const InitialOffsetSpec& spec, std::uint64_t seed);

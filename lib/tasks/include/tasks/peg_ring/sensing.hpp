@@ -2,7 +2,7 @@
 // The paper's force-based decisions (§III.B.1): contact when |f| > h1; success when |f − f_d| < h2.
 // f is the 6-D wrench; in |f − f_d| the torques are divided by a length (default: the peg's radius), so
 // a torque counts as the force that would produce it at the peg's rim and both halves are in newtons.
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/types.hpp"
 
 namespace tasks::peg_ring {

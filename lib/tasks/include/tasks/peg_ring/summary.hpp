@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/json_file.hpp"
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/record_json.hpp"
 
 namespace tasks::peg_ring {
@@ -28,7 +28,7 @@ struct DetectionCounts {
 DetectionCounts countDetections(const std::vector<RunLog>& runs);
 
 /// summary.json: {kind, experiment, config (experiment and world documents), groups: [...], paper}.
-common::Json summarize(const ExperimentSpec& spec, const std::vector<GroupRuns>& groups);
+common::Json summarize(const PegRingSpec& spec, const std::vector<GroupRuns>& groups);
 
 /// The attempt table(s) of a summary as Markdown: one column per group (mean ± 95 % half-width), and
 /// the paper's Table II as the last column when `paper` is set.

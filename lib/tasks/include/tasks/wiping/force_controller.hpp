@@ -13,7 +13,7 @@
 // moments, sensor bias, the tool's dynamics), so the steady-state force error is zero. With the
 // one-step sensing delay the proportional term is stable for k_p < 1; the integral loop's rate is
 // K_n k_a (5000 N/m · 0.004 m/(N·s) = 20 s⁻¹ by default).
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 namespace tasks::wiping {
 

@@ -14,7 +14,7 @@
 #include "sim/world.hpp"
 #include "tasks/wiping/detection_score.hpp"
 #include "tasks/wiping/part_detection.hpp"
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 namespace tasks::wiping {
 

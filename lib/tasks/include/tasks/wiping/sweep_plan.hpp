@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 namespace tasks::wiping {
 

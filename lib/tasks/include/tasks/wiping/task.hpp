@@ -1,7 +1,7 @@
 #pragma once
 // The wiping task behind the batch runner's interface (tasks/task.hpp): experiment files with
-// "task": "wiping"; one trial per run (the whole cleaning of one part layout); run files
-// runs/<id>.jsonl, runs/<id>-path.csv, runs/<id>-parts.csv (wiping_runner.hpp); summary kind "wiping_summary":
+// "task": "wiping" (spec.hpp); one trial per run (the whole cleaning of one part layout); run files
+// runs/<id>.jsonl, runs/<id>-path.csv, runs/<id>-parts.csv (run.hpp); summary kind "wiping_summary":
 //
 //   {kind, experiment, description, perception, groups: [{name, assignments, seeds, runs_count, success,
 //    parts_in_zone_fraction, strokes, skill_executions, force_set_n, force_rms_error_n, force_max_n,
@@ -12,13 +12,8 @@
 #include <memory>
 
 #include "tasks/task.hpp"
-#include "tasks/wiping/wiping_spec.hpp"
 
 namespace tasks::wiping {
-
-struct WipingTaskSpec : TaskSpec {
-  WipingExperimentSpec spec;
-};
 
 std::shared_ptr<const Task> makeTask();
 

@@ -1,10 +1,14 @@
-#include "tasks/experiment_spec.hpp"
+#include "tasks/peg_ring/spec.hpp"
 
-#include <sstream>
+#include <algorithm>
+#include <cmath>
 
 #include "common/enum_names.hpp"
+#include "dmp/skill_file.hpp"
+#include "tasks/node_registry.hpp"
+#include "tasks/peg_ring/nodes.hpp"
 
-namespace tasks {
+namespace tasks::peg_ring {
 namespace {
 
 constexpr common::EnumNames<PolicyType, 7> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
@@ -116,8 +120,8 @@ SensingSpec parseSensing(const common::JsonReader& r) {
   return s;
 }
 
-RobotSpec parseRobot(const common::JsonReader& r) {
-  RobotSpec b;
+RobotErrorSpec parseRobot(const common::JsonReader& r) {
+  RobotErrorSpec b;
   b.repeatability_m = r.inRange("repeatability_m", 0.0, 0.001, b.repeatability_m);
   b.grasp_offset_m = r.inRange("grasp_offset_m", 0.0, 0.002, b.grasp_offset_m);
   b.grasp_tilt_rad = r.inRange("grasp_tilt_rad", 0.0, 0.05, b.grasp_tilt_rad);
@@ -173,25 +177,24 @@ const char* successRuleName(SuccessRule rule) { return common::enumName(kSuccess
 
 const char* disturbanceTypeName(DisturbanceSpec::Type type) { return common::enumName(kDisturbanceTypeNames, type); }
 
-int ExperimentSpec::totalInsertions() const {
+int PegRingSpec::totalInsertions() const {
   return std::max(trials.insertions, table.checkpoints.back() + table.window);
 }
 
-ExperimentSpec parseExperimentSpec(const ExperimentSource& source) {
+int stepsPerTick(const ExperimentHeader& header, const sim::WorldSpec& world) {
+  const double ratio = 1.0 / (header.bt_rate_hz * world.dt_s);
+  const long r = std::lround(ratio);
+  if (r < 1 || std::abs(ratio - static_cast<double>(r)) > 1e-6 * ratio)
+    throw common::InputError({header.path, 0, 0, "bt_rate_hz"},
+                             "the BT period must be a whole number of physics steps (dt_s = " +
+                                 std::to_string(world.dt_s) + ")");
+  return static_cast<int>(r);
+}
+
+PegRingSpec parsePegRingDocument(const ExperimentSource& source) {
   const common::JsonReader r(source.experiment, source.path);
-  ExperimentSpec s;
-  s.path = source.path;
-  const ExperimentHeader h = parseExperimentHeader(r, source, {{"transfer", "descend", "retract"}, true});
-  if (h.task != "peg_ring") throw r.error("task", "expected \"peg_ring\"");
-  s.name = h.name;
-  s.description = h.description;
-  s.task = h.task;
-  s.world_path = h.world_path;
-  s.tree_path = h.tree_path;
-  s.skill_paths = h.skill_paths;
-  s.bt_rate_hz = r.inRange("bt_rate_hz", 1.0, 10000.0, s.bt_rate_hz);
-  s.seeds = h.seeds;
-  s.sweep = h.sweep;
+  PegRingSpec s;
+  s.header = parseExperimentHeader(r, source, {"peg_ring", {"transfer", "descend", "retract"}, true, 10});
   s.policy = parsePolicy(r.object("policy"));
   s.trials = parseTrials(r.object("trials"));
   if (r.has("motion")) s.motion = parseMotion(r.object("motion"));
@@ -204,19 +207,29 @@ ExperimentSpec parseExperimentSpec(const ExperimentSource& source) {
   r.finish();
   if (s.policy.spiral_pitch_m > 0.001 + 1e-12 && s.policy.type == PolicyType::Spiral) {
     // The peg (38 mm) in the ring (40 mm) has 1 mm radial clearance: a wider pitch can step over the hole.
-    throw common::InputError({s.path, 0, 0, "policy.spiral_pitch_m"}, "must be <= the 1 mm radial clearance");
+    throw common::InputError({s.header.path, 0, 0, "policy.spiral_pitch_m"}, "must be <= the 1 mm radial clearance");
   }
-  s.experiment_document = source.experiment;
-  s.world_document = source.world;
   return s;
 }
 
-ExperimentSpec loadExperimentSpec(const std::string& path, const std::vector<std::string>& overrides) {
-  return parseExperimentSpec(loadExperimentSource(path, overrides));
+PegRingSpec parsePegRingSpec(const ExperimentSource& source) {
+  PegRingSpec s = parsePegRingDocument(source);
+  const ExperimentHeader& h = s.header;
+  // The world must be a ring and a peg (pointed at the tabletop, every trial would run and fail).
+  s.world = sim::parseWorldSpec(h.world_document, h.world_path);
+  if (!s.world.ring) throw common::InputError({h.world_path, 0, 0, "ring"}, "the peg_ring task needs a ring");
+  if (s.world.tool.type != sim::ToolType::peg)
+    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the peg_ring task needs \"peg\"");
+  stepsPerTick(h, s.world);
+  s.skills = {dmp::readSkillFile(h.skill_paths.at("transfer")), dmp::readSkillFile(h.skill_paths.at("descend")),
+              dmp::readSkillFile(h.skill_paths.at("retract"))};
+  // Against this task's nodes, the very registration a run makes (with its live context).
+  checkTaskTree(h.tree_path, [](bt::Factory& f) { registerPegRingNodes(f, nullptr); });
+  return s;
 }
 
-ExperimentSpec specForPoint(const ExperimentSource& source, const SweepPoint& point) {
-  return parseExperimentSpec(sourceForPoint(source, point));
+PegRingSpec loadPegRingSpec(const std::string& path, const std::vector<std::string>& overrides) {
+  return parsePegRingSpec(loadExperimentSource(path, overrides));
 }
 
-}  // namespace tasks
+}  // namespace tasks::peg_ring

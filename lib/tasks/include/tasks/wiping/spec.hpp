@@ -1,19 +1,21 @@
 #pragma once
 // The static description of a tabletop-wiping experiment (paper §III.A): an experiment file with
-// "kind": "experiment" and "task": "wiping", parsed with unknown keys rejected. The live state of a
-// run is in WipingController and the runner. Paths in the file are relative to the file's folder;
+// "kind": "experiment" and "task": "wiping", parsed with unknown keys rejected. The header every experiment has
+// is tasks/experiment_header.hpp; this file is the wiping section, which only this task reads. The live state
+// of a run is in WipingController and the runner. Paths in the file are relative to the file's folder;
 // `--set key=value` overrides apply to the experiment document and, under `world.`, to the world's.
 //
 // The task has three parameters, as in the paper: the start point, the end point and (implied by
 // them) the direction of cleaning. Parts are clean when they lie past the end line on the table.
 #include <Eigen/Core>
-#include <cstdint>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "common/json_file.hpp"
+#include "dmp/skill_spec.hpp"
+#include "sim/world_spec.hpp"
 #include "tasks/experiment_header.hpp"
+#include "tasks/task.hpp"
 #include "tasks/wiping/part_detection.hpp"
 
 namespace tasks::wiping {
@@ -83,16 +85,13 @@ struct PerceptionSpec {
   bool remember_hidden_parts = true;
 };
 
-struct WipingExperimentSpec {
-  std::string path;
-  std::string name;
-  std::string description;
-  std::string world_path;
-  std::string tree_path;
-  std::string skill1_path, skill2_path, skill3_path;  ///< resolved
-  double bt_rate_hz = 100.0;
-  std::uint64_t first_seed = 1;
-  int seed_count = 1;
+/// The three skills (header roles skill1_transfer, skill2_retreat, skill3_stroke).
+struct Skills {
+  dmp::SkillSpec s1, s2, s3;
+};
+
+/// One group's validated wiping experiment: the header (TaskSpec::header) and the task's section.
+struct WipingSpec : TaskSpec {
   double max_sim_time_s = 90.0;
   double path_sample_period_s = 0.01;  ///< the end-effector path in the run log
   CleaningSpec cleaning;
@@ -104,16 +103,22 @@ struct WipingExperimentSpec {
   /// What the run log holds besides the result: sweeps of many runs turn these off to stay small.
   bool log_tick_trace = true;   ///< every BT transition and node count
   bool log_detections = true;   ///< one record per camera frame
-  common::Json experiment_document;  ///< after overrides (the config echo of summary.json)
-  common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
-  ExperimentHeader header;           ///< the keys every experiment has (tasks/experiment_header.hpp)
+  /// Loaded once from the header's files by parseWipingSpec (empty after parseWipingDocument): every run of
+  /// the group builds from these.
+  sim::WorldSpec world;
+  Skills skills;
 };
 
-/// Validates a wiping experiment (documents read by tasks::loadExperimentSource, overrides applied);
-/// the world document is checked by lib/sim. Throws common::InputError naming the file and key.
-WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source);
+/// The document alone: the header and the wiping section, validated; the files are only checked to exist.
+/// Throws common::InputError naming the file and key.
+WipingSpec parseWipingDocument(const ExperimentSource& source);
 
-/// Reads the file, applies `overrides` ("key.path=value"; "world.…" goes to the world file), validates.
-WipingExperimentSpec loadWipingExperiment(const std::string& path, const std::vector<std::string>& overrides = {});
+/// The document and every file it names, loaded and checked against the task (the world is a tabletop with a
+/// wiper and parts, and a camera unless perception is the oracle; skills 1 and 2 are 3-D, the stroke 2-D or
+/// 3-D; the tree builds from this task's nodes): what Task::parse returns and a run uses.
+WipingSpec parseWipingSpec(const ExperimentSource& source);
+
+/// loadExperimentSource + parseWipingSpec.
+WipingSpec loadWipingSpec(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace tasks::wiping

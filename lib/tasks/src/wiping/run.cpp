@@ -1,4 +1,4 @@
-#include "tasks/wiping/wiping_runner.hpp"
+#include "tasks/wiping/run.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,11 +7,10 @@
 #include "bt/btlog.hpp"
 #include "bt/factory.hpp"
 #include "bt/trace.hpp"
-#include "dmp/skill_file.hpp"
 #include "sim/world.hpp"
 #include "tasks/recording/scene.hpp"
 #include "tasks/recording/trial_files.hpp"
-#include "tasks/wiping/wiping_nodes.hpp"
+#include "tasks/wiping/nodes.hpp"
 
 namespace tasks::wiping {
 namespace {
@@ -25,16 +24,6 @@ SceneGeometry sceneOf(const sim::WorldSpec& w) {
   g.pad_depth_m = w.tool.size_m.y();
   g.part_size_m = w.parts ? w.parts->size_m.head<2>().maxCoeff() : 0.0;
   return g;
-}
-
-struct Skills {
-  dmp::SkillSpec s1, s2, s3;
-};
-
-void checkDimension(const dmp::SkillSpec& s, const std::string& path, int lo) {
-  if (s.dimension() < lo || s.dimension() > 3)
-    throw common::InputError({path, 0, 0, "dimension"},
-                             "the wiping task needs a " + std::string(lo == 3 ? "3-D" : "2-D or 3-D") + " skill");
 }
 
 /// Fires each drag once, when its stroke is pressing and has covered its share of the length.
@@ -107,15 +96,10 @@ common::Json points(const std::vector<Eigen::Vector3d>& ps) {
 
 }  // namespace
 
-WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed, const WipingTrialOptions& options) {
+WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const WipingTrialOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Skills skills{dmp::readSkillFile(spec.skill1_path), dmp::readSkillFile(spec.skill2_path),
-                dmp::readSkillFile(spec.skill3_path)};
-  checkDimension(skills.s1, spec.skill1_path, 3);
-  checkDimension(skills.s2, spec.skill2_path, 3);
-  checkDimension(skills.s3, spec.skill3_path, 2);
-
-  const sim::WorldSpec world_spec = sim::parseWorldSpec(spec.world_document, spec.world_path);
+  const Skills& skills = spec.skills;  // loaded once, with the world, when the batch was planned
+  const sim::WorldSpec& world_spec = spec.world;
   sim::World world(world_spec, seed);
   WipingSetup setup;
   setup.motion = spec.motion;
@@ -147,7 +131,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   WipingContext context{&controller, &perception.parts_m(), spec.cleaning};
   bt::Factory factory;
   registerWipingNodes(factory, &context);
-  bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
+  bt::Tree tree = factory.createTreeFromFile(spec.header.tree_path);
   tree.setClock([&world] { return world.time_s(); });
   bt::TickTrace trace(tree, 1 << 16);
   if (options.record_rate_hz > 0)
@@ -186,7 +170,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   };
   bt::Status status = bt::Status::Idle;
   try {
-    status = tree.tickWhileRunning(1.0 / spec.bt_rate_hz, advance, spec.max_sim_time_s);
+    status = tree.tickWhileRunning(1.0 / spec.header.bt_rate_hz, advance, spec.max_sim_time_s);
     result.tree_status = status == bt::Status::Running ? "TIMEOUT" : bt::toString(status);
   } catch (const sim::PhysicsError& e) {
     tree.haltTree();
@@ -206,7 +190,7 @@ WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t s
   result.camera_wall_s = world.cameraWall_s();
   if (result.recorder) {
     result.recording_header = {{"task", "wiping"},
-                               {"experiment", spec.name},
+                               {"experiment", spec.header.name},
                                {"seed", seed},
                                {"policy", ""},
                                {"insertion", 0},

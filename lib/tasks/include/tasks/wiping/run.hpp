@@ -19,7 +19,7 @@
 #include "tasks/recording/trial_recording.hpp"
 #include "tasks/wiping/part_perception.hpp"
 #include "tasks/wiping/wiping_controller.hpp"
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 namespace tasks::wiping {
 
@@ -69,15 +69,15 @@ struct WipingTrialOptions {
   double record_rate_hz = 0;
 };
 
-/// One run. Throws common::InputError for bad skill or tree files.
-WipingRunResult runWipingTrial(const WipingExperimentSpec& spec, std::uint64_t seed,
+/// One run, from the world, skills and tree that parseWipingSpec loaded.
+WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed,
                                const WipingTrialOptions& options = {});
 
 common::Json resultToJson(const WipingRunResult& result);
 /// Writes runs/<run_id>-path.csv, -parts.csv and then (last, atomically) runs/<run_id>.jsonl, whose header
 /// names `run_id`, `group` and the seed: a log on disk means the run's files are all there.
 void writeRunFiles(const std::string& out_dir, const std::string& run_id, const std::string& group,
-                   const WipingExperimentSpec& spec, const WipingRunResult& result);
+                   const WipingSpec& spec, const WipingRunResult& result);
 
 /// Writes plots/path-<run_id>.png with gnuplot from the run's CSV files; `log` is the run's parsed log
 /// (header and result records). Throws std::runtime_error if gnuplot is missing or fails.

@@ -1,7 +1,9 @@
-#include "tasks/wiping/wiping_spec.hpp"
+#include "tasks/wiping/spec.hpp"
 
 #include "common/enum_names.hpp"
-#include "sim/world_spec.hpp"
+#include "dmp/skill_file.hpp"
+#include "tasks/node_registry.hpp"
+#include "tasks/wiping/nodes.hpp"
 
 namespace tasks::wiping {
 namespace {
@@ -89,24 +91,10 @@ PerceptionSpec parsePerception(const common::JsonReader& r) {
 
 }  // namespace
 
-WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
+WipingSpec parseWipingDocument(const ExperimentSource& source) {
   const common::JsonReader r(source.experiment, source.path);
-  WipingExperimentSpec s;
-  s.path = source.path;
-  const ExperimentHeader h =
-      parseExperimentHeader(r, source, {{"skill1_transfer", "skill2_retreat", "skill3_stroke"}, true}, 1);
-  if (h.task != "wiping") throw r.error("task", "expected \"wiping\"");
-  s.name = h.name;
-  s.description = h.description;
-  s.world_path = h.world_path;
-  s.tree_path = h.tree_path;
-  s.skill1_path = h.skill_paths.at("skill1_transfer");
-  s.skill2_path = h.skill_paths.at("skill2_retreat");
-  s.skill3_path = h.skill_paths.at("skill3_stroke");
-  s.bt_rate_hz = r.inRange("bt_rate_hz", 1.0, 10000.0, s.bt_rate_hz);
-  s.first_seed = h.seeds.first;
-  s.seed_count = h.seeds.count;
-  s.header = h;
+  WipingSpec s;
+  s.header = parseExperimentHeader(r, source, {"wiping", {"skill1_transfer", "skill2_retreat", "skill3_stroke"}, true, 1});
   s.max_sim_time_s = r.inRange("max_sim_time_s", 0.1, 3600.0, s.max_sim_time_s);
   s.path_sample_period_s = r.inRange("path_sample_period_s", 1e-3, 1.0, s.path_sample_period_s);
   if (r.has("cleaning")) s.cleaning = parseCleaning(r.object("cleaning"));
@@ -127,23 +115,39 @@ WipingExperimentSpec parseWipingExperiment(const ExperimentSource& source) {
     log.finish();
   }
   r.finish();
-
-  // The world must be a tabletop with a wiper; lib/sim validates the rest of it.
-  const sim::WorldSpec world = sim::parseWorldSpec(source.world, source.world_path);
-  if (world.tool.type != sim::ToolType::wiper)
-    throw common::InputError({source.world_path, 0, 0, "tool.type"}, "the wiping task needs \"wiper\"");
-  if (!world.parts) throw common::InputError({source.world_path, 0, 0, "parts"}, "the wiping task needs parts");
-  if (s.perception.source == PerceptionSource::camera && !world.camera)
-    throw common::InputError({source.world_path, 0, 0, "camera"},
-                             "perception.source is \"camera\" (the default) but the world has no camera");
-  s.perception.detection.part_size_m = world.parts->size_m.head<2>().maxCoeff();
-  s.experiment_document = source.experiment;
-  s.world_document = source.world;
   return s;
 }
 
-WipingExperimentSpec loadWipingExperiment(const std::string& path, const std::vector<std::string>& overrides) {
-  return parseWipingExperiment(loadExperimentSource(path, overrides));
+WipingSpec parseWipingSpec(const ExperimentSource& source) {
+  WipingSpec s = parseWipingDocument(source);
+  const ExperimentHeader& h = s.header;
+  // The world must be a tabletop with a wiper; lib/sim validates the rest of it.
+  s.world = sim::parseWorldSpec(h.world_document, h.world_path);
+  if (s.world.tool.type != sim::ToolType::wiper)
+    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the wiping task needs \"wiper\"");
+  if (!s.world.parts) throw common::InputError({h.world_path, 0, 0, "parts"}, "the wiping task needs parts");
+  if (s.perception.source == PerceptionSource::camera && !s.world.camera)
+    throw common::InputError({h.world_path, 0, 0, "camera"},
+                             "perception.source is \"camera\" (the default) but the world has no camera");
+  s.perception.detection.part_size_m = s.world.parts->size_m.head<2>().maxCoeff();
+  // Skills 1 and 2 move in 3-D; the stroke may be planar.
+  const auto skill = [&](const char* role, int min_dimension) {
+    const std::string& path = h.skill_paths.at(role);
+    dmp::SkillSpec k = dmp::readSkillFile(path);
+    if (k.dimension() < min_dimension || k.dimension() > 3)
+      throw common::InputError({path, 0, 0, "dimension"}, "the wiping task needs a " +
+                                                              std::string(min_dimension == 3 ? "3-D" : "2-D or 3-D") +
+                                                              " skill here");
+    return k;
+  };
+  s.skills = {skill("skill1_transfer", 3), skill("skill2_retreat", 3), skill("skill3_stroke", 2)};
+  // Against this task's nodes, the very registration a run makes (with its live context).
+  checkTaskTree(h.tree_path, [](bt::Factory& f) { registerWipingNodes(f, nullptr); });
+  return s;
+}
+
+WipingSpec loadWipingSpec(const std::string& path, const std::vector<std::string>& overrides) {
+  return parseWipingSpec(loadExperimentSource(path, overrides));
 }
 
 }  // namespace tasks::wiping

@@ -1,4 +1,4 @@
-#include "tasks/wiping/wiping_nodes.hpp"
+#include "tasks/wiping/nodes.hpp"
 
 #include "bt/leaf_nodes.hpp"
 #include "tasks/context_node.hpp"

@@ -1,18 +1,21 @@
 #pragma once
 // The static description of a peg-ring experiment (kind "experiment", task "peg_ring"), parsed from
 // experiments/*.json. MuJoCo-like split: this is the spec; the live state of a run lives in the trial runner.
-// The header common to every task (name, world, tree, skills, seeds, sweep) is tasks/experiment_header.hpp.
+// The header common to every task (name, world, tree, skills, seeds, sweep) is tasks/experiment_header.hpp;
+// this file is the peg-ring section, which only this task reads.
 #include <Eigen/Core>
 #include <cstdint>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "bls/config.hpp"
 #include "common/json_file.hpp"
+#include "dmp/skill_spec.hpp"
+#include "sim/world_spec.hpp"
 #include "tasks/experiment_header.hpp"
+#include "tasks/task.hpp"
 
-namespace tasks {
+namespace tasks::peg_ring {
 
 /// `oracle` reads the ring's true centre: a reference floor, never a method (see reference_policies.hpp).
 enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random, TorqueDirection, Oracle };
@@ -164,7 +167,7 @@ const char* successRuleName(SuccessRule rule);
 /// flange axis by an offset uniform in a disk of `grasp_offset_m` and tilted by an angle uniform in
 /// [0, `grasp_tilt_rad`] about a uniformly random horizontal axis: drawn once per insertion (a new grasp),
 /// and once for the whole calibration. The robot does not know any of them.
-struct RobotSpec {
+struct RobotErrorSpec {
   double repeatability_m = 0.0;
   double grasp_offset_m = 0.0;
   double grasp_tilt_rad = 0.0;
@@ -191,39 +194,46 @@ struct TableSpec {
   int window = 5;  ///< a checkpoint c averages insertions [c, c + window)
 };
 
-struct ExperimentSpec {
-  std::string path;
-  std::string name;
-  std::string description;
-  std::string task;  ///< "peg_ring"
-  std::string world_path;
-  std::string tree_path;
-  std::map<std::string, std::string> skill_paths;  ///< role -> resolved path
-  double bt_rate_hz = 100.0;
-  SeedsSpec seeds;
+/// The three skills of the task (fitted DMPs from experiments/skills; header roles transfer, descend, retract).
+struct Skills {
+  dmp::SkillSpec transfer;  ///< arc between insertion points at approach height
+  dmp::SkillSpec descend;   ///< vertical insertion
+  dmp::SkillSpec retract;   ///< back up to approach height
+};
+
+/// One group's validated peg-ring experiment: the header (TaskSpec::header) and the task's section.
+struct PegRingSpec : TaskSpec {
   PolicySpec policy;
   TrialsSpec trials;
   MotionSpec motion;
   SensingSpec sensing;
-  RobotSpec robot;
+  RobotErrorSpec robot;
   std::vector<DisturbanceSpec> disturbances;
   std::string disturbance_profile = "nominal";
   TableSpec table;
-  std::vector<SweepAxis> sweep;  ///< sorted by key (common::Json keeps keys sorted; see expandSweep)
-  common::Json experiment_document;  ///< after overrides: the config echo of summary.json
-  common::Json world_document;       ///< after overrides; parsed by lib/sim when a world is built
+  /// Loaded once from the header's files by parsePegRingSpec (empty after parsePegRingDocument): every run
+  /// and every trial of the group builds from these.
+  sim::WorldSpec world;
+  Skills skills;
 
   /// Insertions run per seed: the learning trials plus the last checkpoint's window.
   int totalInsertions() const;
 };
 
-/// Validates an experiment document. Throws common::InputError naming the file and key path.
-ExperimentSpec parseExperimentSpec(const ExperimentSource& source);
+/// The document alone: the header and the peg-ring section, validated; the files are only checked to exist.
+/// Throws common::InputError naming the file and key path.
+PegRingSpec parsePegRingDocument(const ExperimentSource& source);
 
-/// loadExperimentSource + parseExperimentSpec.
-ExperimentSpec loadExperimentSpec(const std::string& path, const std::vector<std::string>& overrides = {});
+/// The document and every file it names, loaded and checked against the task (the world has a ring and a
+/// peg, the skills read, the tree builds from this task's nodes, the tree's period is a whole number of
+/// physics steps): what Task::parse returns and a run uses.
+PegRingSpec parsePegRingSpec(const ExperimentSource& source);
 
-/// `source` with the point's assignments applied, validated. Errors name the sweep key.
-ExperimentSpec specForPoint(const ExperimentSource& source, const SweepPoint& point);
+/// loadExperimentSource + parsePegRingSpec.
+PegRingSpec loadPegRingSpec(const std::string& path, const std::vector<std::string>& overrides = {});
 
-}  // namespace tasks
+/// Physics steps per tick of the tree. Throws common::InputError naming bt_rate_hz when the tree's period
+/// is not a whole number of the world's steps.
+int stepsPerTick(const ExperimentHeader& header, const sim::WorldSpec& world);
+
+}  // namespace tasks::peg_ring
