@@ -121,7 +121,7 @@ void addProbeCommand(CLI::App& app) {
     const Eigen::Vector2d single = opt->offset.empty() ? Eigen::Vector2d::Zero() : parseOffset(opt->offset);
     const Grid g = opt->grid.empty() ? Grid{} : parseGrid(opt->grid);
     const sim::WorldSpec spec = sim::loadWorldSpec(opt->world, opt->sets);
-    if (!spec.ring || spec.tool.type != sim::ToolType::peg)
+    if (!spec.ring || spec.tool.type != sim::ToolShape::cylinder)
       throw common::InputError({opt->world, 0, 0, "ring"}, "probe needs a world with a ring and a peg tool");
     checkOverTable(spec, opt->grid.empty() ? single : Eigen::Vector2d::Constant(g.r_max_m),
                    opt->grid.empty() ? "--offset" : "--grid");

@@ -46,7 +46,7 @@ void BM_ArmPegPressed(benchmark::State& state) {
 // Free motion 3 mm above the ring top (transfer between attempts): no tool contact.
 void BM_PegAboveRing(benchmark::State& state) {
   sim::World world(pegRing(), 1);
-  Eigen::Isometry3d flange = world.groundTruth().ring_pose;
+  Eigen::Isometry3d flange = world.groundTruth().pose("ring");
   flange.translation() += Eigen::Vector3d(0.002, 0, 0.003) - world.flangeToToolTip().translation();
   world.resetFlange(flange);
   long long i = 0;

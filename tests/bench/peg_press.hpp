@@ -9,7 +9,7 @@ namespace bench {
 // Returns the number of steps taken; the world is left pressing.
 inline long long guardedPress(sim::World& world, double offset_m, double press_force_n, long long settle_steps) {
   const sim::WorldSpec& spec = world.spec();
-  Eigen::Isometry3d flange = world.groundTruth().ring_pose;
+  Eigen::Isometry3d flange = world.groundTruth().pose("ring");
   const Eigen::Vector3d tip = world.flangeToToolTip().translation();
   flange.translation() += Eigen::Vector3d(offset_m, 0, 0.003) - tip;
   world.resetFlange(flange);

@@ -103,7 +103,7 @@ TEST_CASE("a box of known size shows the right pixel footprint", "[sim][camera]"
                   {"region_min_m", {0.5199, 0.1799}}, {"region_max_m", {0.5201, 0.1801}}};
   sim::World world(spec(doc), 2);
   const sim::DepthImage& image = *world.depthImage();
-  const Eigen::Vector3d truth = world.groundTruth().part_positions.at(0);
+  const Eigen::Vector3d truth = world.groundTruth().positions("part").at(0);
   int on_top = 0, on_side = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int v = 0; v < image.intrinsics.height_px; ++v)
@@ -175,8 +175,8 @@ TEST_CASE("camera noise is seeded: same seed same image, another seed another", 
   with_parts["parts"]["count"] = 5;
   auto without = with_parts;
   without.erase("camera");
-  CHECK(sim::World(spec(with_parts), 8).groundTruth().part_positions ==
-        sim::World(spec(without), 8).groundTruth().part_positions);
+  CHECK(sim::World(spec(with_parts), 8).groundTruth().positions("part") ==
+        sim::World(spec(without), 8).groundTruth().positions("part"));
 }
 
 TEST_CASE("the batched ray cast matches Bullet's per-ray test within its tolerance", "[sim][camera]") {

@@ -7,7 +7,7 @@ namespace {
 
 std::vector<double> trajectory(const sim::WorldSpec& spec, std::uint64_t seed) {
   sim::World world(spec, seed);
-  Eigen::Isometry3d target = world.groundTruth().ring_pose;
+  Eigen::Isometry3d target = world.groundTruth().pose("ring");
   target.translation() += Eigen::Vector3d(0.002, -0.001, 0.09);
   world.resetFlange(target);
   sim::Disturbance push;
@@ -50,7 +50,7 @@ TEST_CASE("ring jitter moves the true pose away from the nominal pose by at most
   bool moved = false;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const sim::World world(spec, seed);
-    const Eigen::Vector3d d = world.groundTruth().ring_pose.translation() - nominal;
+    const Eigen::Vector3d d = world.groundTruth().pose("ring").translation() - nominal;
     CHECK(std::abs(d.x()) <= 0.003);
     CHECK(std::abs(d.y()) <= 0.003);
     CHECK(std::abs(d.z()) < 1e-9);

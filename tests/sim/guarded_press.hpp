@@ -28,7 +28,7 @@ struct PressResult {
 inline PressResult guardedPress(const sim::WorldSpec& spec, const Eigen::Vector2d& offset_m,
                                 const PressOptions& o = {}) {
   sim::World world(spec, 1);
-  const Eigen::Isometry3d ring = world.groundTruth().ring_pose;
+  const Eigen::Isometry3d ring = world.groundTruth().pose("ring");
   const Eigen::Vector3d tip_offset = world.flangeToToolTip().translation();
   Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
   flange.translation() =
@@ -64,8 +64,10 @@ inline PressResult guardedPress(const sim::WorldSpec& spec, const Eigen::Vector2
   }
   if (averaged > 0) out.wrench /= static_cast<double>(averaged);
   const sim::GroundTruth truth = world.groundTruth();
-  out.inserted = truth.peg_inserted;
-  out.insertion_depth_m = truth.peg_insertion_depth_m;
+  const Eigen::Vector3d tip_in_ring = truth.pose("ring").inverse() * truth.tool_tip_pose.translation();
+  out.insertion_depth_m = -tip_in_ring.z();
+  out.inserted = out.insertion_depth_m >= spec.ring->insertion_depth_m &&
+                 tip_in_ring.head<2>().norm() < 0.5 * spec.ring->inner_diameter_m;
   return out;
 }
 

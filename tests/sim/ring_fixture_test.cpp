@@ -17,7 +17,7 @@ struct Shove {
 // along +x with a feed-forward force on top of the impedance, which holds the commanded pose.
 Shove shove(bool clamped) {
   sim::World world(sim_test::pegRing({std::string("ring.clamped=") + (clamped ? "true" : "false")}), 1);
-  const Eigen::Vector3d ring_start = world.groundTruth().ring_pose.translation();
+  const Eigen::Vector3d ring_start = world.groundTruth().pose("ring").translation();
   const Eigen::Isometry3d start = world.flangePose();
   Eigen::Isometry3d inside = start;
   // tip 10 mm below the ring's top face, on its axis
@@ -32,13 +32,14 @@ Shove shove(bool clamped) {
     world.step();
   }
   sim_test::run(world, 0.3);
-  const Eigen::Vector3d ring_before = world.groundTruth().ring_pose.translation();
-  REQUIRE(world.groundTruth().peg_insertion_depth_m > 0.008);
+  const Eigen::Vector3d ring_before = world.groundTruth().pose("ring").translation();
+  const sim::GroundTruth truth = world.groundTruth();
+  REQUIRE(-(truth.pose("ring").inverse() * truth.tool_tip_pose.translation()).z() > 0.008);  // the tip's depth
   sim::Wrench push = sim::Wrench::Zero();
   push[0] = kShove_n;
   world.commandFeedforward(push);
   sim_test::run(world, 0.6);
-  const Eigen::Vector3d ring_after = world.groundTruth().ring_pose.translation();
+  const Eigen::Vector3d ring_after = world.groundTruth().pose("ring").translation();
   Shove out;
   out.ring_moved_m = (ring_after - ring_before).head<2>().norm();
   out.peg_offset_m = (world.toolTipPose().translation() - ring_after).head<2>().norm();

@@ -12,7 +12,7 @@ TEST_CASE("tabletop parts lie in their region and differ with the seed", "[sim][
   const auto& p = *spec.parts;
   REQUIRE(p.count >= 20);
   sim::World a(spec, 11), b(spec, 11), c(spec, 12);
-  const auto parts_a = a.groundTruth().part_positions;
+  const auto parts_a = a.groundTruth().positions("part");
   REQUIRE(static_cast<int>(parts_a.size()) == p.count);
   for (const auto& x : parts_a) {
     CHECK(x.x() >= p.region_min_m.x());
@@ -20,8 +20,8 @@ TEST_CASE("tabletop parts lie in their region and differ with the seed", "[sim][
     CHECK(x.y() >= p.region_min_m.y());
     CHECK(x.y() <= p.region_max_m.y());
   }
-  CHECK(parts_a == b.groundTruth().part_positions);
-  CHECK(parts_a != c.groundTruth().part_positions);
+  CHECK(parts_a == b.groundTruth().positions("part"));
+  CHECK(parts_a != c.groundTruth().positions("part"));
 }
 
 TEST_CASE("tabletop parts come to rest on the table without overlapping", "[sim][tabletop]") {
@@ -29,7 +29,7 @@ TEST_CASE("tabletop parts come to rest on the table without overlapping", "[sim]
   sim::World world(spec, 5);
   sim_test::run(world, 0.5);
   const auto truth = world.groundTruth();
-  for (const auto& x : truth.part_positions) CHECK(x.z() == Approx(0.5 * spec.parts->size_m.z()).margin(2e-4));
+  for (const auto& x : truth.positions("part")) CHECK(x.z() == Approx(0.5 * spec.parts->size_m.z()).margin(2e-4));
   CHECK(truth.max_penetration_m < 1e-3);
 }
 
@@ -52,12 +52,12 @@ TEST_CASE("the wiper pressed on the table reads the press force and pushes a par
   sim_test::run(world, 0.5);
   CHECK(world.sensorWrench()[2] == Approx(10.0).epsilon(0.03));
   // Wipe through the part along +y at 0.1 m/s.
-  const Eigen::Vector3d part0 = world.groundTruth().part_positions[0];
+  const Eigen::Vector3d part0 = world.groundTruth().positions("part")[0];
   for (int i = 0; i < 2000; ++i) {
     target.translation().y() = -0.2 + 0.0001 * i;
     world.commandFlangePose(target);
     world.step();
   }
-  const Eigen::Vector3d part1 = world.groundTruth().part_positions[0];
+  const Eigen::Vector3d part1 = world.groundTruth().positions("part")[0];
   CHECK(part1.y() - part0.y() > 0.02);
 }

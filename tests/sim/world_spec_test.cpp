@@ -27,7 +27,7 @@ TEST_CASE("committed world files parse", "[sim][spec]") {
   const auto table = sim::loadWorldSpec(sim_test::worldPath("tabletop.json"));
   REQUIRE(table.parts);
   CHECK(table.parts->count >= 20);
-  CHECK(table.tool.type == sim::ToolType::wiper);
+  CHECK(table.tool.type == sim::ToolShape::box);
 }
 
 TEST_CASE("overrides reach nested keys", "[sim][spec]") {
@@ -74,5 +74,36 @@ TEST_CASE("nominal ring pose is the top face centre on the table", "[sim][spec]"
   const sim::World world(spec, 1);
   const Eigen::Isometry3d nominal = sim::nominalRingPose(spec);
   CHECK(nominal.translation().z() == Approx(spec.ring->height_m + spec.ring->foot_height_m));
-  CHECK((world.groundTruth().ring_pose.translation() - nominal.translation()).norm() < 1e-9);
+  CHECK((world.groundTruth().pose("ring").translation() - nominal.translation()).norm() < 1e-9);
+}
+
+TEST_CASE("tools are shapes; the committed worlds' 'peg' and 'wiper' read as cylinder and box", "[sim][spec]") {
+  CHECK(sim_test::pegRing().tool.type == sim::ToolShape::cylinder);  // the file says "peg"
+  CHECK(sim_test::pegRing({"tool.type=cylinder"}).tool.type == sim::ToolShape::cylinder);
+  CHECK(sim_test::pegRing({"tool.type=sphere"}).tool.type == sim::ToolShape::sphere);
+  CHECK(sim_test::pegRing({"tool.type=box"}).tool.type == sim::ToolShape::box);
+  CHECK(sim_test::pegRing({"tool.type=wiper"}).tool.type == sim::ToolShape::box);
+  // Messages offer the shapes' names only.
+  const std::string message = errorOf({"tool.type=spoon"});
+  CHECK_THAT(message, Catch::Contains("'cylinder', 'box', 'sphere'"));
+  CHECK_THAT(message, !Catch::Contains("wiper"));
+}
+
+TEST_CASE("the ground truth is every body's pose, the same for every world", "[sim][spec]") {
+  for (const char* file : {"peg_ring.json", "tabletop.json"}) {
+    INFO(file);
+    const sim::World world(sim::loadWorldSpec(sim_test::worldPath(file)), 3);
+    const sim::GroundTruth truth = world.groundTruth();
+    std::vector<Eigen::Isometry3d> poses;
+    world.bodyPoses(poses);
+    REQUIRE(truth.body_names == world.bodyNames());
+    REQUIRE(truth.body_poses.size() == poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) CHECK(truth.body_poses[i].isApprox(poses[i], 0.0));
+    CHECK(truth.tool_tip_pose.isApprox(world.toolTipPose(), 0.0));
+    CHECK(truth.pose("tool").isApprox(truth.body_poses[2 + (world.spec().ring ? 1 : 0)], 0.0));
+    CHECK_THROWS_AS(truth.pose("no such body"), std::invalid_argument);
+    const auto parts = truth.positions("part");
+    CHECK(parts.size() == static_cast<std::size_t>(world.spec().parts ? world.spec().parts->count : 0));
+    for (std::size_t i = 0; i < parts.size(); ++i) CHECK(parts[i] == truth.pose("part" + std::to_string(i)).translation());
+  }
 }

@@ -2,14 +2,15 @@
 // datasheet sensor's noise and drifting bias, the peg is inserted off centre inside the 1 mm radial clearance
 // of the 38 mm peg in the 40 mm hole, and the four guarded moves against the hole's wall must find the centre.
 // The wall is the simulated ring (the moves stop because the solver's contact stops the peg, felt through the
-// simulated F/T sensor), and the located centre must not move when the ground truth the world offers is
-// corrupted: locating reads only the robot's kinematics and its sensor.
+// simulated F/T sensor). Locating reads only the robot's kinematics and its sensor: the context is never
+// handed the truth (a run's blind test, tests/tasks/peg_ring_blind_test.cpp, covers the located labels).
 #include <catch2/catch.hpp>
 
 #include "sim/world.hpp"
 #include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/policy.hpp"
+#include "tasks/peg_ring/ring_truth.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -24,20 +25,13 @@ struct Located {
   double ring_moved_m = 0;  ///< how far locating pushed the (free) ring
 };
 
-/// One guarded descent at `offset_m` from the ring's centre, then locating; `tamper` corrupts the ground
-/// truth of the world before anything runs.
-Located insertAndLocate(const tasks::peg_ring::PegRingSpec& spec, const Eigen::Vector2d& offset_m, bool tamper) {
+/// One guarded descent at `offset_m` from the ring's centre, then locating.
+Located insertAndLocate(const tasks::peg_ring::PegRingSpec& spec, const Eigen::Vector2d& offset_m) {
   const sim::WorldSpec& world_spec = spec.world;
   auto policy = makePolicy(spec.policy, 1);
   PegRingContext ctx(spec, world_spec, spec.skills, *policy);
   ctx.setWorld(std::make_unique<sim::World>(world_spec, 7));
-  const Eigen::Vector2d centre = ctx.world().evaluationTruth().ring_pose.translation().head<2>();
-  if (tamper)
-    ctx.world().tamperGroundTruth([](sim::GroundTruth& g) {
-      g.ring_pose.translation() += Eigen::Vector3d(0.004, -0.003, 0.01);
-      g.peg_inserted = !g.peg_inserted;
-      g.peg_insertion_depth_m = -1;
-    });
+  const Eigen::Vector2d centre = ctx.world().groundTruth().pose("ring").translation().head<2>();
   ctx.beginTrial(nullptr, 5);
   ctx.resetAbove(centre + offset_m);
   ctx.setTarget(centre + offset_m);
@@ -48,13 +42,13 @@ Located insertAndLocate(const tasks::peg_ring::PegRingSpec& spec, const Eigen::V
   ctx.stopMotion();
   Located out;
   out.true_centre_m = centre;
-  out.inserted_before = ctx.world().evaluationTruth().peg_inserted;
+  out.inserted_before = ringTruth(ctx.world().groundTruth(), *world_spec.ring).inserted;
   const double t0 = ctx.now();
   ctx.startLocate();
   while ((out.state = ctx.updateLocate()) == PegRingContext::LocateState::Running && ctx.now() < t0 + 5.0)
     for (int s = 0; s < kStepsPerTick; ++s) ctx.physicsStep();
   out.centre_m = ctx.locatedCentre();
-  out.ring_moved_m = (ctx.world().evaluationTruth().ring_pose.translation().head<2>() - centre).norm();
+  out.ring_moved_m = (ctx.world().groundTruth().pose("ring").translation().head<2>() - centre).norm();
   out.time_s = ctx.now() - t0;
   return out;
 }
@@ -79,7 +73,7 @@ TEST_CASE("guarded moves against the hole's wall find its centre within 0.05 mm"
   const auto spec = locateSpec();
   for (const Eigen::Vector2d& offset : kOffsets) {
     INFO("offset " << offset.transpose() * 1e3 << " mm");
-    const Located r = insertAndLocate(spec, offset, false);
+    const Located r = insertAndLocate(spec, offset);
     REQUIRE(r.inserted_before);
     REQUIRE(r.state == PegRingContext::LocateState::Located);
     CHECK((r.centre_m - r.true_centre_m).norm() < 5e-5);
@@ -88,22 +82,10 @@ TEST_CASE("guarded moves against the hole's wall find its centre within 0.05 mm"
   }
 }
 
-TEST_CASE("a located centre does not read the ground truth", "[peg_ring][locate]") {
-  const auto spec = locateSpec();
-  for (const Eigen::Vector2d& offset : {kOffsets[1], kOffsets[3]}) {
-    const Located honest = insertAndLocate(spec, offset, false);
-    const Located fooled = insertAndLocate(spec, offset, true);
-    REQUIRE(honest.state == PegRingContext::LocateState::Located);
-    CHECK(fooled.state == honest.state);
-    CHECK(fooled.centre_m == honest.centre_m);  // bit for bit: the truth the world offers was never asked
-    CHECK(fooled.time_s == honest.time_s);
-  }
-}
-
 TEST_CASE("the located centre follows the wall of a wider hole", "[peg_ring][locate]") {
   // The same ring with a 40.6 mm hole: the clearance is 1.3 mm per side and the centre is found as well.
   const auto spec = locateSpec({"world.ring.inner_diameter_m=0.0406"});
-  const Located r = insertAndLocate(spec, {0.0009, -0.0004}, false);
+  const Located r = insertAndLocate(spec, {0.0009, -0.0004});
   REQUIRE(r.inserted_before);
   REQUIRE(r.state == PegRingContext::LocateState::Located);
   CHECK((r.centre_m - r.true_centre_m).norm() < 5e-5);
@@ -112,7 +94,7 @@ TEST_CASE("the located centre follows the wall of a wider hole", "[peg_ring][loc
 TEST_CASE("a guarded move that meets no wall fails the locate", "[peg_ring][locate]") {
   // 0.5 mm of travel cannot reach a wall 1 mm away: the moves are stopped by the wall or by nothing.
   const auto spec = locateSpec({"motion.locate.max_travel_m=0.0005", "motion.locate.approach_m=0"});
-  const Located r = insertAndLocate(spec, {0, 0}, false);
+  const Located r = insertAndLocate(spec, {0, 0});
   REQUIRE(r.inserted_before);
   CHECK(r.state == PegRingContext::LocateState::Failed);
 }

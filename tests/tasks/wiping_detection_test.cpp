@@ -139,7 +139,7 @@ TEST_CASE("camera and detection find the 24 scattered parts of the tabletop worl
     sim::World world(spec, seed);
     PartDetector detector(detection);
     const DetectionFrame& frame = detector.detect(*world.depthImage(), robotBoxes(spec, world.flangePose()));
-    const auto truth = world.evaluationTruth().part_positions;
+    const auto truth = world.groundTruth().positions("part");
     const FrameScore s = scoreDetections(frame, truth, *world.depthImage(), scene, 0.015);
     INFO("seed " << seed << ": " << frame.parts.size() << " blobs, " << s.matched << "/" << s.visible << " matched");
     CHECK(s.visible == 24);
@@ -173,7 +173,7 @@ TEST_CASE("perception keeps a part the hovering pad hides, and does not double i
   REQUIRE(with.update(world));
   REQUIRE(without.update(world));
   REQUIRE(with.parts_m().size() == 24);
-  const Eigen::Vector3d hidden = world.evaluationTruth().part_positions[0];
+  const Eigen::Vector3d hidden = world.groundTruth().positions("part")[0];
   const auto near = [&](const std::vector<Eigen::Vector3d>& parts) {
     return std::any_of(parts.begin(), parts.end(), [&](const Eigen::Vector3d& p) { return (p - hidden).head<2>().norm() < 0.005; });
   };

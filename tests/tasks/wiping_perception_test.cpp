@@ -12,12 +12,13 @@ using namespace tasks::wiping;
 
 /// Every part "lies" in the far corner of the end zone of the +x sweep.
 void garbage(sim::GroundTruth& truth) {
-  for (auto& p : truth.part_positions) p = Eigen::Vector3d(0.95, 0.45, 0.0075);
+  for (std::size_t i = 0; i < truth.body_names.size(); ++i)
+    if (truth.body_names[i].rfind("part", 0) == 0) truth.body_poses[i] = Eigen::Translation3d(0.95, 0.45, 0.0075);
 }
 
 WipingTrialOptions tampered() {
   WipingTrialOptions o;
-  o.tamper_truth = garbage;
+  o.corrupt_truth = garbage;
   return o;
 }
 
@@ -34,7 +35,7 @@ TEST_CASE("wiping with the camera cleans the table when the truth is garbage", "
   CHECK(r.detection.recall() > 0.9);
 }
 
-TEST_CASE("wiping with the oracle is fooled by garbage truth (the tamper reaches a truth reader)",
+TEST_CASE("wiping with the oracle is fooled by garbage truth (the corruption reaches a truth reader)",
           "[wiping][perception]") {
   test_support::TempDir dir;
   const auto skills = wiping_test::writeSkills(dir);

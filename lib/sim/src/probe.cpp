@@ -9,12 +9,12 @@
 namespace sim {
 
 ProbeResult runProbe(const WorldSpec& spec, std::uint64_t seed, const Eigen::Vector2d& offset_m) {
-  if (!spec.ring || spec.tool.type != ToolType::peg)
+  if (!spec.ring || spec.tool.type != ToolShape::cylinder)
     throw std::invalid_argument("probe needs a world with a ring and a peg tool (" + spec.source + ")");
   const auto start_wall = std::chrono::steady_clock::now();
   World world(spec, seed);
   const ProbeSpec& p = spec.probe;
-  const Eigen::Isometry3d ring0 = world.groundTruth().ring_pose;
+  const Eigen::Isometry3d ring0 = world.groundTruth().pose("ring");
   const double tool_length = -world.flangeToToolTip().translation().z();
   const Eigen::Vector3d above = ring0.translation() + Eigen::Vector3d(offset_m.x(), offset_m.y(), 0);
 
@@ -39,13 +39,16 @@ ProbeResult runProbe(const WorldSpec& spec, std::uint64_t seed, const Eigen::Vec
       peak_force = w.head<3>().norm();
       result.peak_wrench = w;
     }
-    if (result.contact_time_s < 0 && world.groundTruth().tool_in_contact) result.contact_time_s = world.time_s();
+    if (result.contact_time_s < 0 && world.toolInContact()) result.contact_time_s = world.time_s();
   }
   const GroundTruth truth = world.groundTruth();
-  result.inserted = truth.peg_inserted;
-  result.insertion_depth_m = truth.peg_insertion_depth_m;
+  const Eigen::Isometry3d& ring = truth.pose("ring");
+  const Eigen::Vector3d tip_in_ring = ring.inverse() * truth.tool_tip_pose.translation();
+  result.insertion_depth_m = -tip_in_ring.z();
+  result.inserted = result.insertion_depth_m >= spec.ring->insertion_depth_m &&
+                    tip_in_ring.head<2>().norm() < 0.5 * spec.ring->inner_diameter_m;
   result.wrench = world.sensorWrench();
-  result.ring_shift_m = (truth.ring_pose.translation() - ring0.translation()).norm();
+  result.ring_shift_m = (ring.translation() - ring0.translation()).norm();
   result.steps = world.stepCount();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
   result.steps_per_second = result.wall_s > 0 ? static_cast<double>(result.steps) / result.wall_s : 0;

@@ -258,28 +258,32 @@ void World::Impl::placeTool(const Eigen::Isometry3d& flange_pose) {
 }
 
 GroundTruth World::groundTruth() const {
-  GroundTruth truth = evaluationTruth();
-  if (impl_->truth_tamper) impl_->truth_tamper(truth);
+  GroundTruth truth;
+  truth.body_names = bodyNames();
+  bodyPoses(truth.body_poses);
+  truth.tool_tip_pose = toolTipPose();
+  truth.tool_in_contact = impl_->tool_in_contact;
+  truth.max_penetration_m = impl_->max_penetration_m;
   return truth;
 }
 
-void World::tamperGroundTruth(std::function<void(GroundTruth&)> tamper) { impl_->truth_tamper = std::move(tamper); }
+bool World::toolInContact() const { return impl_->tool_in_contact; }
 
-GroundTruth World::evaluationTruth() const {
-  const Impl& s = *impl_;
-  GroundTruth truth;
-  truth.tool_in_contact = s.tool_in_contact;
-  truth.max_penetration_m = s.max_penetration_m;
-  for (const btRigidBody* part : s.parts) truth.part_positions.push_back(toEigen(part->getCenterOfMassPosition()));
-  if (s.ring) {
-    truth.ring_pose = toEigen(s.ring->getWorldTransform() * s.ring_to_body.inverse());
-    const Eigen::Vector3d tip_in_ring = truth.ring_pose.inverse() * toolTipPose().translation();
-    truth.peg_insertion_depth_m = -tip_in_ring.z();
-    truth.peg_inserted = s.spec.tool.type == ToolType::peg &&
-                         truth.peg_insertion_depth_m >= s.spec.ring->insertion_depth_m &&
-                         tip_in_ring.head<2>().norm() < 0.5 * s.spec.ring->inner_diameter_m;
+const Eigen::Isometry3d& GroundTruth::pose(const std::string& name) const {
+  for (std::size_t i = 0; i < body_names.size(); ++i)
+    if (body_names[i] == name) return body_poses[i];
+  throw std::invalid_argument("the world has no body '" + name + "'");
+}
+
+std::vector<Eigen::Vector3d> GroundTruth::positions(const std::string& prefix) const {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < body_names.size(); ++i) {
+    const std::string& n = body_names[i];
+    if (n.size() > prefix.size() && n.compare(0, prefix.size(), prefix) == 0 &&
+        n.find_first_not_of("0123456789", prefix.size()) == std::string::npos)
+      out.push_back(body_poses[i].translation());
   }
-  return truth;
+  return out;
 }
 
 }  // namespace sim

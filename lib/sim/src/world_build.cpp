@@ -165,7 +165,7 @@ btCollisionShape* World::Impl::makeToolShape(double& tool_height_m) {
   const ToolSpec& tool_spec = spec.tool;
   const double margin = spec.contact.margin_m;
   btCollisionShape* tool_shape = nullptr;
-  if (tool_spec.type == ToolType::peg) {
+  if (tool_spec.type == ToolShape::cylinder) {
     const double radius = 0.5 * tool_spec.diameter_m;
     if (tool_spec.end_crown_radius_m > 0) {
       tool_shape = shapes.make<detail::CrownedCylinderShape>(radius, 0.5 * tool_spec.length_m,
@@ -177,7 +177,7 @@ btCollisionShape* World::Impl::makeToolShape(double& tool_height_m) {
       face_on_box = detail::registerFaceOnBox(*dispatcher, *config, cylinder);
     }
     tool_height_m = tool_spec.length_m;
-  } else if (tool_spec.type == ToolType::sphere) {
+  } else if (tool_spec.type == ToolShape::sphere) {
     // A sphere's margin is its radius: its surface is exact without setting one.
     tool_shape = shapes.make<btSphereShape>(0.5 * tool_spec.diameter_m);
     tool_height_m = tool_spec.diameter_m;

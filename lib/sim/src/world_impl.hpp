@@ -88,7 +88,6 @@ struct World::Impl {
   std::vector<ActiveDisturbance> disturbances;
   detail::FtSensorModel sensor;
   std::optional<detail::DepthCamera> camera;
-  std::function<void(GroundTruth&)> truth_tamper;
   Wrench true_wrench = Wrench::Zero();
   double max_penetration_m = 0;
   bool tool_in_contact = false;

@@ -13,8 +13,12 @@ namespace {
 
 using common::JsonReader;
 
-constexpr common::EnumNames<ToolType, 3> kToolTypeNames{
-    {{ToolType::peg, "peg"}, {ToolType::wiper, "wiper"}, {ToolType::sphere, "sphere"}}};
+// "peg" and "wiper", the names of the shapes' first uses, are what the committed worlds say.
+constexpr common::EnumNames<ToolShape, 5> kToolShapeNames{{{ToolShape::cylinder, "cylinder"},
+                                                          {ToolShape::box, "box"},
+                                                          {ToolShape::sphere, "sphere"},
+                                                          {ToolShape::cylinder, "peg"},
+                                                          {ToolShape::box, "wiper"}}};
 constexpr common::EnumNames<ContactModel, 3> kContactModelNames{{{ContactModel::rigid, "rigid"},
                                                                  {ContactModel::linear, "linear"},
                                                                  {ContactModel::hunt_crossley, "hunt_crossley"}}};
@@ -143,8 +147,8 @@ RingSpec parseRing(const JsonReader& r) {
 
 ToolSpec parseTool(const JsonReader& r) {
   ToolSpec t;
-  t.type = common::readEnum(r, "type", kToolTypeNames);
-  if (t.type == ToolType::peg) {
+  t.type = common::readEnum(r, "type", kToolShapeNames);
+  if (t.type == ToolShape::cylinder) {
     t.diameter_m = lengthM(r, "diameter_m", t.diameter_m);
     t.length_m = lengthM(r, "length_m", t.length_m);
     t.end_crown_radius_m = r.nonNegative("end_crown_radius_m", t.end_crown_radius_m);
@@ -152,7 +156,7 @@ ToolSpec parseTool(const JsonReader& r) {
     if (crown > 0 && crown < t.diameter_m)
       throw r.error("end_crown_radius_m", "expected 0 (flat) or at least the diameter (" +
                                               std::to_string(t.diameter_m) + " m), found " + std::to_string(crown));
-  } else if (t.type == ToolType::sphere) {
+  } else if (t.type == ToolShape::sphere) {
     t.diameter_m = lengthM(r, "diameter_m", t.diameter_m);
   } else {
     t.size_m = size3(r, "size_m", t.size_m);
@@ -299,7 +303,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
   if (root.has("camera")) w.camera = detail::parseCameraSpec(root.object("camera"));
   w.tool = parseTool(root.object("tool"));
   checkMaterial(root, w, "tool", w.tool.material);
-  if (w.ring && w.tool.type == ToolType::peg && w.tool.diameter_m >= w.ring->inner_diameter_m)
+  if (w.ring && w.tool.type == ToolShape::cylinder && w.tool.diameter_m >= w.ring->inner_diameter_m)
     throw common::InputError({source, 0, 0, "tool.diameter_m"}, "the peg must be thinner than the ring's hole");
   if (root.has("flange")) {
     const auto r = root.object("flange");

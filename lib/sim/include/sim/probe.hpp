@@ -10,7 +10,7 @@
 namespace sim {
 
 struct ProbeResult {
-  bool inserted = false;             ///< ground truth at the end of the settle
+  bool inserted = false;             ///< ground truth at the end of the settle (tip ring.insertion_depth_m deep in the hole)
   double insertion_depth_m = 0;      ///< tip below the ring's top face (< 0: above)
   Wrench wrench = Wrench::Zero();    ///< sensor reading at the end (sensor frame, tared)
   Wrench peak_wrench = Wrench::Zero();  ///< the sample with the largest force norm

@@ -4,7 +4,6 @@
 // updating lib/tasks in the same commit. No Bullet type may appear in this header.
 #include <Eigen/Geometry>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,14 +17,20 @@ namespace sim {
 
 using Wrench = Eigen::Matrix<double, 6, 1>;  ///< force (N) then torque (N·m)
 
-/// Ground truth of the scene. For evaluation and logging only: a policy must never read it.
+/// Ground truth of the scene, the same for every world: each body's true pose and the contact state. For
+/// evaluation and logging only: a policy must never read it. What a task needs to know (is the peg in the
+/// hole, which parts lie in the end zone) the task computes from it.
 struct GroundTruth {
-  Eigen::Isometry3d ring_pose = Eigen::Isometry3d::Identity();  ///< peg-ring worlds
-  bool peg_inserted = false;        ///< peg tip below the ring's top face inside the hole
-  double peg_insertion_depth_m = 0; ///< how far the tip is below the ring's top face (<0: above)
-  std::vector<Eigen::Vector3d> part_positions;  ///< tabletop worlds
+  std::vector<std::string> body_names;        ///< as World::bodyNames()
+  std::vector<Eigen::Isometry3d> body_poses;  ///< as World::bodyPoses(): world frame, one per name
+  Eigen::Isometry3d tool_tip_pose = Eigen::Isometry3d::Identity();  ///< the tool tip's true pose
   bool tool_in_contact = false;     ///< the tool touches anything but the flange (penetration > 0)
   double max_penetration_m = 0;     ///< deepest contact in the scene this step
+
+  /// The pose of the body `name`. Throws std::invalid_argument when the world has no such body.
+  const Eigen::Isometry3d& pose(const std::string& name) const;
+  /// The positions of the bodies named `prefix` and a number ("part": part0, part1, ...), in body order.
+  std::vector<Eigen::Vector3d> positions(const std::string& prefix) const;
 };
 
 /// An external load on the flange over a time window (a human push, a drag), in the world frame.
@@ -96,11 +101,8 @@ class World {
   long long stepCount() const;
 
   GroundTruth groundTruth() const;
-  /// For tests that prove a policy never reads the truth: from now on groundTruth() returns what `tamper`
-  /// makes of the truth (garbage, say); evaluationTruth() keeps returning the real one.
-  void tamperGroundTruth(std::function<void(GroundTruth&)> tamper);
-  /// The real truth whatever tamperGroundTruth() installed: for scoring a run, never for deciding.
-  GroundTruth evaluationTruth() const;
+  /// Whether the tool touches anything but the flange (GroundTruth::tool_in_contact, without the poses).
+  bool toolInContact() const;
 
   /// Robot worlds (spec().robot): the arm's joint positions (rad or m, URDF chain order); empty for
   /// the free flange.

@@ -14,7 +14,9 @@
 namespace sim {
 
 enum class ContactModel { rigid, linear, hunt_crossley };
-enum class ToolType { peg, wiper, sphere };
+/// The tool's shape (world key tool.type): a cylinder along the flange axis (a peg), a box (a wiper pad) or
+/// a sphere (a probe tip). Files may still say "peg" and "wiper".
+enum class ToolShape { cylinder, box, sphere };
 
 /// Surface and bulk properties of one material. A contact between materials a and b uses
 /// friction sqrt(mu_a mu_b), restitution max(e_a, e_b), and stiffnesses combined in series.
@@ -72,13 +74,13 @@ struct RingSpec {
 };
 
 struct ToolSpec {
-  ToolType type = ToolType::peg;
-  double diameter_m = 0.038;                      ///< peg; sphere (a probe tip: one contact point)
-  double length_m = 0.080;                        ///< peg
+  ToolShape type = ToolShape::cylinder;
+  double diameter_m = 0.038;                      ///< cylinder; sphere (a probe tip: one contact point)
+  double length_m = 0.080;                        ///< cylinder
   /// Peg end face: 0 = flat; R > 0 = a spherical cap of radius R (a crowned end, rim r²/(2R) above
   /// the apex), so the end touches a plane at one point near the axis (see lib/sim/README.md).
   double end_crown_radius_m = 0.0;
-  Eigen::Vector3d size_m{0.10, 0.04, 0.01};       ///< wiper pad (x, y, thickness)
+  Eigen::Vector3d size_m{0.10, 0.04, 0.01};       ///< box (x, y, thickness)
   double mass_kg = 0.2;
   std::string material = "steel";
 };
@@ -190,7 +192,7 @@ WorldSpec parseWorldSpec(const common::Json& document, const std::string& source
 RobotSpec readRobotFile(const std::string& path);
 
 /// The ring's pose as the robot's cell layout states it (no jitter): the top face centre of the
-/// hole, z up. The true pose (sim::GroundTruth::ring_pose) differs by the seeded jitter.
+/// hole, z up. The true pose (sim::GroundTruth::pose("ring")) differs by the seeded jitter.
 Eigen::Isometry3d nominalRingPose(const WorldSpec& spec);
 
 const char* toString(ContactModel model);

@@ -1,5 +1,6 @@
 #include "tasks/peg_ring/context.hpp"
 
+#include "tasks/peg_ring/ring_truth.hpp"
 #include <algorithm>
 #include <stdexcept>
 
@@ -220,9 +221,9 @@ bool PegRingContext::concludeAttempt() {
                             (target_xy_m_ - belief).norm() <= spec_.sensing.success_max_offset_m;
   a.detected_success = decision_contact_ && force_says && over_fixture &&
                        (spec_.sensing.success_depth_m <= 0 || deep_enough);
-  const sim::GroundTruth truth = world_->groundTruth();
-  a.inserted = truth.peg_inserted;
-  a.insertion_depth_m = truth.peg_insertion_depth_m;
+  const RingTruth truth = ringTruth(world_->groundTruth(), *world_spec_.ring);  // logged, never decided on
+  a.inserted = truth.inserted;
+  a.insertion_depth_m = truth.insertion_depth_m;
   a.ring_center_m = truth.ring_pose.translation().head<2>();
   a.end_time_s = now();
   a.flange_error_m = flange_error_m_;

@@ -10,6 +10,7 @@
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/nodes.hpp"
 #include "tasks/peg_ring/record_json.hpp"
+#include "tasks/peg_ring/ring_truth.hpp"
 #include "tasks/recording/scene.hpp"
 #include "tasks/recording/trial_files.hpp"
 
@@ -58,7 +59,7 @@ common::Json recordingHeader(const PegRingSpec& spec, const RunHeader& run, cons
           {"tree", treeRecordingJson(tree, trace)}};
 }
 
-Eigen::Vector2d trueCentre(sim::World& world) { return world.groundTruth().ring_pose.translation().head<2>(); }
+Eigen::Vector2d trueCentre(const sim::GroundTruth& truth) { return truth.pose("ring").translation().head<2>(); }
 
 void applyDisturbances(PegRingContext& ctx, const PegRingSpec& spec, const sim::WorldSpec& world_spec,
                        std::uint64_t world_seed, int insertion, int attempt, TrialRecord& rec) {
@@ -113,7 +114,11 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
   PolicySpec policy_spec = spec.policy;
   policy_spec.tool_tip_in_sensor_m =
       sim::World(world_spec, common::mixSeed(seed, kCalibrationStream)).flangeToToolTip().translation();
-  auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live] { return trueCentre(live->world()); });
+  auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live, &callbacks] {
+    sim::GroundTruth truth = live->world().groundTruth();
+    if (callbacks.corrupt_policy_truth) callbacks.corrupt_policy_truth(truth);
+    return trueCentre(truth);
+  });
   PegRingContext ctx(spec, world_spec, spec.skills, *policy);
   live = &ctx;
   bt::Factory factory;
@@ -130,7 +135,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
 
   // Setup: f_d at the true centre, then the K probes (the paper's Fig. 12 blue points).
   const std::uint64_t cal_seed = common::mixSeed(seed, kCalibrationStream);
-  const Eigen::Vector2d centre = trueCentre(*std::make_unique<sim::World>(world_spec, cal_seed));
+  const Eigen::Vector2d centre = trueCentre(sim::World(world_spec, cal_seed).groundTruth());
   header.calibration_grasp = sampleGrasp(spec.robot, common::mixSeed(seed, kCalibrationGraspStream));
   ctx.setGrasp(header.calibration_grasp);
   const std::uint64_t cal_robot_seed = common::mixSeed(seed, kCalibrationRobotStream);
@@ -177,7 +182,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
       ctx.setRecorder(recorder.get());
     }
     try {
-      rec.ring_center_m = trueCentre(ctx.world());
+      rec.ring_center_m = trueCentre(ctx.world().groundTruth());
       rec.start_point_m =
           rec.ring_center_m +
           sampleInitialOffset(spec.trials.initial_offset,
@@ -201,7 +206,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
         }
         for (int s = 0; s < steps_per_tick; ++s) ctx.physicsStep();
       }
-      rec.inserted = ctx.world().groundTruth().peg_inserted;
+      rec.inserted = ringTruth(ctx.world().groundTruth(), *world_spec.ring).inserted;
       policy->endInsertion(ctx.observations(), rec.success);
     } catch (const sim::PhysicsError& e) {
       rec.error = e.what();

@@ -218,8 +218,8 @@ PegRingSpec parsePegRingSpec(const ExperimentSource& source) {
   // The world must be a ring and a peg (pointed at the tabletop, every trial would run and fail).
   s.world = sim::parseWorldSpec(h.world_document, h.world_path);
   if (!s.world.ring) throw common::InputError({h.world_path, 0, 0, "ring"}, "the peg_ring task needs a ring");
-  if (s.world.tool.type != sim::ToolType::peg)
-    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the peg_ring task needs \"peg\"");
+  if (s.world.tool.type != sim::ToolShape::cylinder)
+    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the peg_ring task needs a cylinder (\"peg\")");
   stepsPerTick(h, s.world);
   s.skills = {dmp::readSkillFile(h.skill_paths.at("transfer")), dmp::readSkillFile(h.skill_paths.at("descend")),
               dmp::readSkillFile(h.skill_paths.at("retract"))};

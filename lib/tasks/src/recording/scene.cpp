@@ -58,9 +58,9 @@ common::Json sceneJson(const sim::World& world) {
       b = box(name, spec.flange.size_m);
     } else if (name == "tool") {
       const sim::ToolSpec& t = spec.tool;
-      if (t.type == sim::ToolType::peg)
+      if (t.type == sim::ToolShape::cylinder)
         b = {{"name", name}, {"shape", "cylinder"}, {"diameter_m", t.diameter_m}, {"length_m", t.length_m}};
-      else if (t.type == sim::ToolType::sphere)
+      else if (t.type == sim::ToolShape::sphere)
         b = {{"name", name}, {"shape", "sphere"}, {"diameter_m", t.diameter_m}};
       else
         b = box(name, t.size_m);

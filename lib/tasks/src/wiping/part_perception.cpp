@@ -34,15 +34,19 @@ std::vector<RobotBox> robotBoxes(const sim::WorldSpec& world, const Eigen::Isome
   return boxes;
 }
 
-PartPerception::PartPerception(const PerceptionSpec& spec, const sim::WorldSpec& world, const SceneGeometry& scene)
+PartPerception::PartPerception(const PerceptionSpec& spec, const sim::WorldSpec& world, const SceneGeometry& scene,
+                               std::function<void(sim::GroundTruth&)> corrupt_truth)
     : spec_(spec),
       scene_(scene),
       world_(world),
-      detector_(spec.detection) {}
+      detector_(spec.detection),
+      corrupt_truth_(std::move(corrupt_truth)) {}
 
 bool PartPerception::update(const sim::World& world) {
   if (spec_.source == PerceptionSource::oracle) {
-    parts_m_ = world.groundTruth().part_positions;  // the decision path's truth: tamperGroundTruth reaches it
+    sim::GroundTruth truth = world.groundTruth();  // the decision path's truth: the corruption reaches it
+    if (corrupt_truth_) corrupt_truth_(truth);
+    parts_m_ = truth.positions("part");
     return true;
   }
   const sim::DepthImage* image = world.depthImage();
@@ -69,7 +73,7 @@ bool PartPerception::update(const sim::World& world) {
   }
 
   // Metrics: the real truth, beside the detections, never fed back.
-  score_ = scoreDetections(frame, world.evaluationTruth().part_positions, *image, scene_, spec_.match_gate_m);
+  score_ = scoreDetections(frame, world.groundTruth().positions("part"), *image, scene_, spec_.match_gate_m);
   stats_.add(score_);
   stats_.remembered += remembered;
   if (layout_.frames == 0) layout_.add(score_);

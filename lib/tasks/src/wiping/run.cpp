@@ -120,9 +120,8 @@ WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const
   WipingController controller(setup, world);
   WipingRunResult result;
   result.seed = seed;
-  result.parts_initial_m = world.evaluationTruth().part_positions;
-  if (options.tamper_truth) world.tamperGroundTruth(options.tamper_truth);
-  PartPerception perception(spec.perception, world_spec, setup.scene);
+  result.parts_initial_m = world.groundTruth().positions("part");
+  PartPerception perception(spec.perception, world_spec, setup.scene, options.corrupt_truth);
   auto perceive = [&] {
     if (!perception.update(world) || spec.perception.source != PerceptionSource::camera || !spec.log_detections) return;
     result.detection_lines.push_back(detectionRecord(perception.lastFrame(), perception.lastScore()).dump());
@@ -177,10 +176,9 @@ WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const
     result.tree_status = "ERROR";
     result.error = e.what();
   }
-  const auto truth = world.evaluationTruth();
-  result.parts_final_m = truth.part_positions;
-  result.parts = static_cast<int>(truth.part_positions.size());
-  result.parts_in_zone = partsInEndZone(setup.frame, setup.scene, truth.part_positions);
+  result.parts_final_m = world.groundTruth().positions("part");
+  result.parts = static_cast<int>(result.parts_final_m.size());
+  result.parts_in_zone = partsInEndZone(setup.frame, setup.scene, result.parts_final_m);
   result.success = status == bt::Status::Success && result.parts_in_zone == result.parts;
   result.sim_time_s = world.time_s();
   result.steps = world.stepCount();

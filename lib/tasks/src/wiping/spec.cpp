@@ -123,8 +123,8 @@ WipingSpec parseWipingSpec(const ExperimentSource& source) {
   const ExperimentHeader& h = s.header;
   // The world must be a tabletop with a wiper; lib/sim validates the rest of it.
   s.world = sim::parseWorldSpec(h.world_document, h.world_path);
-  if (s.world.tool.type != sim::ToolType::wiper)
-    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the wiping task needs \"wiper\"");
+  if (s.world.tool.type != sim::ToolShape::box)
+    throw common::InputError({h.world_path, 0, 0, "tool.type"}, "the wiping task needs a box pad (\"wiper\")");
   if (!s.world.parts) throw common::InputError({h.world_path, 0, 0, "parts"}, "the wiping task needs parts");
   if (s.perception.source == PerceptionSource::camera && !s.world.camera)
     throw common::InputError({h.world_path, 0, 0, "camera"},

@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "sim/world.hpp"
 #include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/records.hpp"
 #include "tasks/recording/record_selection.hpp"
@@ -31,6 +32,10 @@ struct RunCallbacks {
   std::function<void(const RunHeader&)> on_header;
   std::function<void(const TrialRecord&)> on_trial;
   const RunRecording* recording = nullptr;  ///< nullptr: record nothing
+  /// Applied to the truth the policy is handed (only `oracle` reads it: the ring's centre after a failed
+  /// attempt); the logs and the setup's true centre read the real truth. Tests: garbage here must change no
+  /// log of another policy (tests/tasks/peg_ring_blind_test.cpp).
+  std::function<void(sim::GroundTruth&)> corrupt_policy_truth;
 };
 
 struct RunTotals {

@@ -9,6 +9,7 @@
 // table there or the robot's own pad or flange now fills that spot (two solids cannot overlap). So a part the
 // hovering arm or pad hides is not forgotten, and TableClean cannot pass because the robot stands in the view.
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "sim/world.hpp"
@@ -36,7 +37,9 @@ std::vector<RobotBox> robotBoxes(const sim::WorldSpec& world, const Eigen::Isome
 
 class PartPerception {
  public:
-  PartPerception(const PerceptionSpec& spec, const sim::WorldSpec& world, const SceneGeometry& scene);
+  /// `corrupt_truth` (tests) is applied to the truth the oracle reads; the scoring reads the real truth.
+  PartPerception(const PerceptionSpec& spec, const sim::WorldSpec& world, const SceneGeometry& scene,
+                 std::function<void(sim::GroundTruth&)> corrupt_truth = {});
 
   /// After every physics step: a new camera frame is detected and scored (cheap otherwise). Returns true
   /// when the perceived parts changed.
@@ -53,6 +56,7 @@ class PartPerception {
   SceneGeometry scene_;
   sim::WorldSpec world_;
   PartDetector detector_;
+  std::function<void(sim::GroundTruth&)> corrupt_truth_;
   long long last_frame_ = -1;
   std::vector<Eigen::Vector3d> parts_m_, previous_m_;
   std::vector<RobotBox> robot_;

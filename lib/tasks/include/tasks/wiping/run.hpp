@@ -62,9 +62,9 @@ struct WipingRunResult {
 };
 
 struct WipingTrialOptions {
-  /// Installed with sim::World::tamperGroundTruth once the layout is made (tests: garbage truth must not
-  /// matter to a camera run). Metrics read the real truth.
-  std::function<void(sim::GroundTruth&)> tamper_truth;
+  /// Applied to the truth the oracle perception is handed (tests: garbage must not matter to a camera run,
+  /// which is never handed the truth). Metrics and logs read the real truth.
+  std::function<void(sim::GroundTruth&)> corrupt_truth;
   /// > 0: record the run (`harness run --record`) at this rate, from the simulation clock.
   double record_rate_hz = 0;
 };

@@ -1,6 +1,6 @@
 #pragma once
 // The geometry of a sweep and the "perception" that plans the next stroke. Perception reads the part
-// positions from the world's ground truth (sim::GroundTruth::part_positions): the paper's camera is
+// positions from the world's ground truth (sim::GroundTruth::positions("part")): the paper's camera is
 // not simulated, and the results say so.
 //
 // Sweep frame (table plane): a = (p - start)·u along the sweep, l = (p - start)·w lateral, with
