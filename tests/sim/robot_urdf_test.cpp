@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "sim_test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -153,4 +154,25 @@ TEST_CASE("the world's robot key is checked like every other key", "[sim][robot]
   CHECK_THROWS_AS(sim::parseWorldSpec(doc, sim_test::worldPath("peg_ring.json")), common::InputError);
   doc["robot"] = "robots/no_such_robot.json";
   CHECK_THROWS_AS(sim::parseWorldSpec(doc, sim_test::worldPath("peg_ring.json")), common::InputError);
+}
+
+TEST_CASE("the URDF is read once, when the world is parsed: every World of the spec shares it", "[sim][robot]") {
+  test_support::TempDir dir;
+  const std::string urdf = dir.write("arm.urdf", common::readTextFile(sim_test::worldPath("robots/cobot6.urdf")));
+  common::Json doc = sim_test::worldJson("peg_ring.json");
+  doc["robot"] = common::readJsonFile(sim_test::worldPath("robots/cobot6.json"));
+  doc["robot"].erase("kind");
+  doc["robot"]["urdf"] = urdf;
+  const sim::WorldSpec spec = sim::parseWorldSpec(doc, sim_test::worldPath("peg_ring.json"));
+  REQUIRE(spec.robot);
+  REQUIRE(spec.robot->chain != nullptr);
+  const sim::World before(spec, 4);
+  std::filesystem::remove(urdf);  // a World that read the file again would now fail
+  sim::World after(spec, 4);
+  CHECK(after.jointPositions() == before.jointPositions());
+  CHECK(after.bodyNames() == before.bodyNames());
+  // A spec made in code, without the parsed chain, reads the file itself (here: it is gone).
+  sim::WorldSpec by_hand = spec;
+  by_hand.robot->chain = nullptr;
+  CHECK_THROWS_AS(sim::World(by_hand, 4), common::InputError);
 }

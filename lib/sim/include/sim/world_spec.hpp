@@ -4,6 +4,7 @@
 // lib/sim/README.md for the format and worlds/peg_ring.json for an example.
 #include <Eigen/Geometry>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "sim/camera_spec.hpp"
 
 namespace sim {
+namespace detail {
+struct UrdfChain;
+}
 
 enum class ContactModel { rigid, linear, hunt_crossley };
 /// The tool's shape (world key tool.type): a cylinder along the flange axis (a peg), a box (a wiper pad) or
@@ -160,6 +164,9 @@ struct RobotSpec {
   double null_space_damping_nm_s_per_rad = 0.5;
   double singularity_damping_m = 0.02;  ///< λ of the damped least-squares pseudo-inverse
   std::string material;               ///< of the link colliders; empty: the tool's
+  /// The URDF's chain, read once when the spec is parsed and shared by every World built from it (a run
+  /// builds one per trial). Not a file key; null in a spec made in code: the World then reads `urdf`.
+  std::shared_ptr<const detail::UrdfChain> chain;
 };
 
 struct WorldSpec {

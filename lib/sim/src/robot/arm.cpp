@@ -19,7 +19,8 @@ const MaterialSpec& robotMaterial(const WorldSpec& spec) {
 }  // namespace
 
 Arm::Arm(const WorldSpec& spec, const ContactLawSolver& laws, int material_index, ShapeStore& shapes)
-    : chain_(loadUrdfChain(spec.robot->urdf, spec.robot->base_link, spec.robot->flange_link)),
+    : chain_(spec.robot->chain ? *spec.robot->chain
+                               : loadUrdfChain(spec.robot->urdf, spec.robot->base_link, spec.robot->flange_link)),
       base_(basePose(*spec.robot)),
       robot_(*spec.robot),
       impedance_(spec.impedance),

@@ -1,6 +1,9 @@
 #include "robot_spec.hpp"
 
 #include <fstream>
+#include <memory>
+
+#include "urdf_chain.hpp"
 
 namespace sim::detail {
 namespace {
@@ -23,6 +26,7 @@ RobotSpec parseObject(const common::JsonReader& r) {
   s.singularity_damping_m = r.inRange("singularity_damping_m", 0.0, 1.0, s.singularity_damping_m);
   s.material = r.string("material", s.material);
   r.finish();
+  s.chain = std::make_shared<const UrdfChain>(loadUrdfChain(s.urdf, s.base_link, s.flange_link));
   return s;
 }
 

@@ -109,11 +109,13 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
   const int steps_per_tick = stepsPerTick(spec.header, world_spec);
   // Only `oracle` is handed the ground truth (the ring's true centre in the trial's current world).
   PegRingContext* live = nullptr;
-  // The tool transform the robot knows from its tool description (the tip in the sensor frame), for the
-  // input maps that move the wrench to the tip.
+  // One world of the calibration's seed, never stepped, tells what the setup knows: the tool transform of the
+  // tool description (the tip in the sensor frame, for the input maps that move the wrench to the tip), the
+  // hole's centre the operator teaches, and the bodies a recording draws.
+  const std::uint64_t cal_seed = common::mixSeed(seed, kCalibrationStream);
+  const sim::World setup_world(world_spec, cal_seed);
   PolicySpec policy_spec = spec.policy;
-  policy_spec.tool_tip_in_sensor_m =
-      sim::World(world_spec, common::mixSeed(seed, kCalibrationStream)).flangeToToolTip().translation();
+  policy_spec.tool_tip_in_sensor_m = setup_world.flangeToToolTip().translation();
   auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live, &callbacks] {
     sim::GroundTruth truth = live->world().groundTruth();
     if (callbacks.corrupt_policy_truth) callbacks.corrupt_policy_truth(truth);
@@ -134,8 +136,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
   header.policy = policyTypeName(spec.policy.type);
 
   // Setup: f_d at the true centre, then the K probes (the paper's Fig. 12 blue points).
-  const std::uint64_t cal_seed = common::mixSeed(seed, kCalibrationStream);
-  const Eigen::Vector2d centre = trueCentre(sim::World(world_spec, cal_seed).groundTruth());
+  const Eigen::Vector2d centre = trueCentre(setup_world.groundTruth());
   header.calibration_grasp = sampleGrasp(spec.robot, common::mixSeed(seed, kCalibrationGraspStream));
   ctx.setGrasp(header.calibration_grasp);
   const std::uint64_t cal_robot_seed = common::mixSeed(seed, kCalibrationRobotStream);
@@ -160,7 +161,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
   std::unique_ptr<TrialRecorder> recorder;
   if (recording && !recording->selection.off())
     recorder = std::make_unique<TrialRecorder>(
-        recording->rate_hz, PegRingContext::recordChannels(sim::World(world_spec, cal_seed)));
+        recording->rate_hz, PegRingContext::recordChannels(setup_world));
 
   RunTotals totals{header.calibration_steps, header.calibration_sim_time_s};
   const int budget = spec.trials.max_attempts;
