@@ -1,6 +1,6 @@
 #pragma once
 // The live motion layer of the wiping task: executes, one physics step at a time, the skill that the
-// behavior tree last started, and keeps the task's statistics. BT leaf nodes (wiping_nodes.hpp) start,
+// behavior tree last started, and keeps the task's statistics. BT leaf nodes (nodes.hpp) start,
 // pause and poll skills; the runner calls step() before every World::step().
 //
 //   skill 1  transfer   modified DMP from the pad's position to the next stroke start at hover
