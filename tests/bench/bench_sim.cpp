@@ -67,6 +67,17 @@ void BM_WorldBuild(benchmark::State& state) {
   }
 }
 
+// A trial's world on the URDF arm, as a run builds one per trial: with the chain the spec parsed once
+// (Arg 1), and reading the URDF again for each World as every World did before (Arg 0).
+void BM_ArmWorldBuild(benchmark::State& state) {
+  sim::WorldSpec spec = sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json", {"robot=robots/cobot6.json"});
+  if (state.range(0) == 0) spec.robot->chain = nullptr;
+  for (auto _ : state) {
+    sim::World world(spec, 1);
+    benchmark::DoNotOptimize(world.time_s());
+  }
+}
+
 // One decision as the task makes it, world built each time: descent from 3 mm above, guard, 6 N
 // press, 0.1 s settle. Arg: offset (µm).
 void BM_TaskAttempt(benchmark::State& state) {
@@ -95,5 +106,6 @@ BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Uni
 BENCHMARK(BM_ArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArmWorldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TaskAttempt)->Arg(3000)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProbeAttempt)->Unit(benchmark::kMillisecond);
