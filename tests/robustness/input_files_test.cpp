@@ -80,6 +80,16 @@ TEST_CASE("an experiment's tree may use only its own task's nodes, in validate a
   CHECK(ws.harness("validate " + sh(wiping_tree)).exit_code == 0);
 }
 
+TEST_CASE("a tree period that is no whole number of physics steps is refused before the run starts") {
+  Workspace ws;
+  ws.jsonCopy(kExperiment, "exp.json");
+  // 300 Hz on a 1 ms step: 3.33 steps per tick. Checked when the batch is planned, not in the run's child.
+  ws.expectRefused("run exp.json --out o --set bt_rate_hz=300 " + std::string(robustness::kTinyRun),
+                   "key 'bt_rate_hz': the BT period must be a whole number of physics steps");
+  ws.jsonCopy(kExperiment, "exp300.json", {"bt_rate_hz=300"});
+  ws.expectRefused("validate exp300.json", "bt_rate_hz");
+}
+
 TEST_CASE("physically implausible world values are rejected with their range") {
   Workspace ws;
   const std::pair<std::string, std::string> cases[] = {
