@@ -46,7 +46,7 @@ void BM_ArmPegPressed(benchmark::State& state) {
 // Free motion 3 mm above the ring top (transfer between attempts): no tool contact.
 void BM_PegAboveRing(benchmark::State& state) {
   sim::World world(pegRing(), 1);
-  Eigen::Isometry3d flange = world.groundTruth().ring_pose;
+  Eigen::Isometry3d flange = world.groundTruth().pose("ring");
   flange.translation() += Eigen::Vector3d(0.002, 0, 0.003) - world.flangeToToolTip().translation();
   world.resetFlange(flange);
   long long i = 0;
@@ -61,6 +61,17 @@ void BM_PegAboveRing(benchmark::State& state) {
 
 void BM_WorldBuild(benchmark::State& state) {
   const auto spec = pegRing();
+  for (auto _ : state) {
+    sim::World world(spec, 1);
+    benchmark::DoNotOptimize(world.time_s());
+  }
+}
+
+// A trial's world on the URDF arm, as a run builds one per trial: with the chain the spec parsed once
+// (Arg 1), and reading the URDF again for each World as every World did before (Arg 0).
+void BM_ArmWorldBuild(benchmark::State& state) {
+  sim::WorldSpec spec = sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json", {"robot=robots/cobot6.json"});
+  if (state.range(0) == 0) spec.robot->chain = nullptr;
   for (auto _ : state) {
     sim::World world(spec, 1);
     benchmark::DoNotOptimize(world.time_s());
@@ -95,5 +106,6 @@ BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Uni
 BENCHMARK(BM_ArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArmWorldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TaskAttempt)->Arg(3000)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProbeAttempt)->Unit(benchmark::kMillisecond);
