@@ -1,7 +1,6 @@
 #pragma once
-// CONTRACT DRAFT (foundation): the public face of lib/sim that lib/tasks codes against.
-// The sim implementation may add to it; it must not remove or rename what is here without
-// updating lib/tasks in the same commit. No Bullet type may appear in this header.
+// The public face of lib/sim: a live world built from a WorldSpec. It knows no task (the tasks compute
+// "inserted" or "part in zone" from the generic ground truth). No Bullet type appears in this header.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
