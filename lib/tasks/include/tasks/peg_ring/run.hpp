@@ -35,7 +35,7 @@ struct RunCallbacks {
   /// Applied to the truth the policy is handed (only `oracle` reads it: the ring's centre after a failed
   /// attempt); the logs and the setup's true centre read the real truth. Tests: garbage here must change no
   /// log of another policy (tests/tasks/peg_ring_blind_test.cpp).
-  std::function<void(sim::GroundTruth&)> corrupt_policy_truth;
+  std::function<void(sim::GroundTruth&)> corrupt_policy_truth = nullptr;
 };
 
 struct RunTotals {
