@@ -15,13 +15,17 @@ void GuardedMotion::start(const dmp::SkillSpec& skill, const Eigen::Vector3d& st
   o.scale_b = shape_scale.x();
   o.scale_c = shape_scale.y();
   rollout_.emplace(skill, o);
+  linear_ = false;
+  arm(start_tip_m, guard_force_n, guard_debounce_steps);
+}
+
+void GuardedMotion::arm(const Eigen::Vector3d& start_tip_m, double guard_force_n, int guard_debounce_steps) {
   set_point_m_ = start_tip_m;
   guard_force_n_ = guard_force_n;
   guard_debounce_steps_ = guard_debounce_steps < 1 ? 1 : guard_debounce_steps;
   guard_run_ = 0;
   guard_tripped_ = false;
   held_ = false;
-  linear_ = false;
   active_ = true;
 }
 
@@ -35,13 +39,7 @@ void GuardedMotion::startLinear(const Eigen::Vector3d& start_tip_m, const Eigen:
   linear_direction_ = linear_length_m_ > 0 ? Eigen::Vector3d(d / linear_length_m_) : Eigen::Vector3d::Zero();
   linear_done_m_ = 0;
   linear_speed_m_per_s_ = speed_m_per_s;
-  set_point_m_ = start_tip_m;
-  guard_force_n_ = guard_force_n;
-  guard_debounce_steps_ = guard_debounce_steps < 1 ? 1 : guard_debounce_steps;
-  guard_run_ = 0;
-  guard_tripped_ = false;
-  held_ = false;
-  active_ = true;
+  arm(start_tip_m, guard_force_n, guard_debounce_steps);
 }
 
 Eigen::Vector3d GuardedMotion::step(double dt_s, double force_n) {

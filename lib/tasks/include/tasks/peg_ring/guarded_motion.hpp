@@ -40,6 +40,8 @@ class GuardedMotion {
   const Eigen::Vector3d& setPoint() const { return set_point_m_; }
 
  private:
+  // The set point at the start and the guard reset: what both kinds of motion begin with.
+  void arm(const Eigen::Vector3d& start_tip_m, double guard_force_n, int guard_debounce_steps);
   std::optional<dmp::Rollout> rollout_;
   Eigen::Vector3d set_point_m_ = Eigen::Vector3d::Zero();
   double guard_force_n_ = 0;
