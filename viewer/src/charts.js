@@ -2,7 +2,8 @@
 import uPlot from 'uplot';
 import { channel } from './recording.js';
 
-function width(el) { return Math.max(200, el.clientWidth); }
+/// A chart's width in its panel (at least 200 px, for a panel not laid out yet).
+export function width(el) { return Math.max(200, el.clientWidth); }
 
 export class ForceChart {
   constructor(container) {

@@ -1,5 +1,6 @@
 // A result's learning curve: mean attempts per insertion with 95 % confidence bands per group (uPlot).
 import uPlot from 'uplot';
+import { width } from './charts.js';
 
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b', '#17becf'];
 
@@ -28,7 +29,7 @@ export function learningCurve(container, summary) {
     series.push({ label: 'paper (Table II)', stroke: '#000', width: 0, points: { show: true, size: 7, fill: '#000' } });
   }
   return new uPlot({
-    width: Math.max(200, container.clientWidth), height: 260, bands, scales: { x: { time: false } },
+    width: width(container), height: 260, bands, scales: { x: { time: false } },
     axes: [{ label: 'insertion' }, { label: 'attempts (mean, 95 % CI)' }], series,
   }, data, container);
 }

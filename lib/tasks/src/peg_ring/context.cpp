@@ -1,9 +1,9 @@
 #include "tasks/peg_ring/context.hpp"
 
-#include "tasks/peg_ring/ring_truth.hpp"
 #include <algorithm>
 #include <stdexcept>
 
+#include "tasks/peg_ring/ring_truth.hpp"
 #include "tasks/peg_ring/sensing.hpp"
 
 namespace tasks::peg_ring {
@@ -115,15 +115,16 @@ void PegRingContext::physicsStep() {
   if (recorder_ && recorder_->due(now())) recordFrame();
   if (locate_.phase != LocateRun::Phase::Idle) stepLocate();
   if (descent_ != DescentState::Running) return;
-  if (contact_time_s_ < 0)
-    descent_tracking_m_ = std::max(
-        descent_tracking_m_,
-        (world_->flangePose().translation() - world_->commandedFlangePose().translation()).head<2>().norm());
+  // The flange's xy distance from its command (the robot's encoders against its own command), before contact.
+  const double tracking_m =
+      contact_time_s_ < 0
+          ? (world_->flangePose().translation() - world_->commandedFlangePose().translation()).head<2>().norm()
+          : 0.0;
+  if (contact_time_s_ < 0) descent_tracking_m_ = std::max(descent_tracking_m_, tracking_m);
   const double t = now();
   if (contact_time_s_ < 0 && motion_.guardTripped()) {
     contact_time_s_ = t;
-    contact_tracking_m_ =
-        (world_->flangePose().translation() - world_->commandedFlangePose().translation()).head<2>().norm();
+    contact_tracking_m_ = tracking_m;
     // Press with a defined force where the contact is, instead of the tracking lag of the motion.
     Eigen::Vector3d press = motion_.setPoint();
     press.z() = measuredTip().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
