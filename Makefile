@@ -28,12 +28,13 @@ bench: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/tests/bench/bench_*; do echo "== $$b"; $$b; done
 
-# Without precompiled headers: besides the sanitizers, this tree checks that every file includes what it uses
-# (the PCH force-includes nlohmann/json, Eigen and Catch2 everywhere else).
+# Without precompiled headers or unity batches: besides the sanitizers, this tree checks that every file includes
+# what it uses (the PCH force-includes nlohmann/json, Eigen and Catch2 everywhere else).
 # Line tables only (-g1): sanitizer reports keep file:line, and the tree compiles without full debug info.
 sanitize: deps
 	@cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-	  -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF -DSKILL_PCH=OFF -DSKILL_WERROR=$(WERROR) >/dev/null
+	  -DSKILL_SANITIZE=ON -DSKILL_BUILD_BENCH=OFF -DSKILL_PCH=OFF -DSKILL_UNITY_TESTS=OFF \
+	  -DSKILL_WERROR=$(WERROR) >/dev/null
 	@cmake --build build/asan -j $(JOBS)
 	@cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 

@@ -1,4 +1,12 @@
 find_package(Catch2 2 REQUIRED)
+
+# Unity batches: a test file's own cost is small beside the headers it parses and the templates it
+# instantiates, so compiling eight at a time roughly halves the tests' compile time (results/speed/README.md).
+# A file's helpers in its anonymous namespace then share a scope with its batch's: name them apart, or move
+# shared ones to the directory's support header. make sanitize builds them one by one (SKILL_UNITY_TESTS=OFF),
+# so each test file must also compile on its own.
+option(SKILL_UNITY_TESTS "Compile each test directory's files in batches (one translation unit per batch)" ON)
+set(SKILL_UNITY_TESTS_BATCH 8 CACHE STRING "Test files per unity batch")
 include(Catch)
 
 # One Catch2 main for every test binary, compiled once. It is Catch's own runner: no optimisation needed,
@@ -11,16 +19,20 @@ skill_set_warnings(skill_catch_main)
 # What every test translation unit is compiled with (also the PCH owner below, whose flags must match).
 function(skill_test_compile_settings target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Tests find worlds/, experiments/ and test data through these, never through the working directory.
-  target_compile_definitions(${target} PRIVATE
-    SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKILL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    SKILL_HARNESS_EXE="$<TARGET_FILE:harness>")
   skill_set_warnings(${target})
   # Test code is compiled at -O1, the libraries under test keep the build type's flags (-O3 in Release).
   # Measured: the test files' compile CPU fell by 23 %, the suite's run time did not change (it is spent in
   # the libraries). Not in Debug, where -O0 is wanted for the debugger.
   target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 endfunction()
+
+# Tests find worlds/, experiments/ and the harness binary through support/paths.hpp, never through the working
+# directory. Only this file is compiled with the tree's paths, so no other test object depends on them.
+add_library(skill_test_paths STATIC support/paths.cpp)
+target_include_directories(skill_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(skill_test_paths PRIVATE
+  SKILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKILL_HARNESS_EXE="$<TARGET_FILE:harness>")
+skill_set_warnings(skill_test_paths)
 
 # Owner of the tests' precompiled header (Catch2, nlohmann/json, Eigen); see cmake/SkillPch.cmake.
 if(SKILL_PCH)
@@ -39,9 +51,12 @@ function(skill_add_test_dir dir)
     return()
   endif()
   add_executable(test_${dir} ${sources})
-  target_link_libraries(test_${dir} PRIVATE skill_catch_main ${ARG_LIBS})
+  target_link_libraries(test_${dir} PRIVATE skill_catch_main skill_test_paths ${ARG_LIBS})
   skill_test_compile_settings(test_${dir})
   skill_use_pch(test_${dir} TEST)
+  if(SKILL_UNITY_TESTS)
+    set_target_properties(test_${dir} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SKILL_UNITY_TESTS_BATCH})
+  endif()
   catch_discover_tests(test_${dir} TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir})
 endfunction()
 

@@ -12,12 +12,7 @@ namespace {
 
 const Status S = Status::Success, F = Status::Failure, R = Status::Running;
 
-struct Fixture {
-  bt_test::Script script;
-  bt::Factory factory;
-  Fixture() { bt_test::registerScripted(factory, script); }
-  bt::Tree make(const std::string& body) { return factory.createTreeFromText(bt_test::xmlTree(body), "t.xml"); }
-};
+using bt_test::Fixture;
 
 std::string acts(const std::vector<Status>& kids, Fixture& fx, const char* prefix = "c") {
   std::string body;
@@ -44,11 +39,7 @@ std::vector<std::vector<Status>> combos(std::size_t n, std::vector<Status> value
   return out;
 }
 
-std::string describe(const std::vector<Status>& kids) {
-  std::string s;
-  for (Status k : kids) s += bt_test::letter(k);
-  return s;
-}
+using bt_test::describe;
 
 }  // namespace
 

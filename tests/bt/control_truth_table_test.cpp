@@ -68,11 +68,7 @@ Outcome tickOnceWith(const std::string& control, const std::vector<Status>& kids
   return out;
 }
 
-std::string describe(const std::vector<Status>& kids) {
-  std::string s;
-  for (Status k : kids) s += bt_test::letter(k);
-  return s;
-}
+using bt_test::describe;
 
 }  // namespace
 

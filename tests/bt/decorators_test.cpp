@@ -7,12 +7,7 @@ using bt::Status;
 
 namespace {
 
-struct Fixture {
-  bt_test::Script script;
-  bt::Factory factory;
-  Fixture() { bt_test::registerScripted(factory, script); }
-  bt::Tree make(const std::string& body) { return factory.createTreeFromText(bt_test::xmlTree(body)); }
-};
+using bt_test::Fixture;
 
 Status decorate(const std::string& decorator, Status child) {
   Fixture fx;

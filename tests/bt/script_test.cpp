@@ -32,12 +32,7 @@ std::string show(const Value& v) {
   return os.str();
 }
 
-struct Fixture {
-  bt_test::Script script;
-  bt::Factory factory;
-  Fixture() { bt_test::registerScripted(factory, script); }
-  bt::Tree make(const std::string& body) { return factory.createTreeFromText(bt_test::xmlTree(body), "t.xml"); }
-};
+using bt_test::Fixture;
 
 }  // namespace
 

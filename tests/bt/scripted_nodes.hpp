@@ -84,6 +84,14 @@ inline std::string xmlTree(const std::string& body) {
          "</BehaviorTree></root>";
 }
 
+/// A factory with the scripted test nodes registered, and the script they follow.
+struct Fixture {
+  Script script;
+  bt::Factory factory;
+  Fixture() { registerScripted(factory, script); }
+  bt::Tree make(const std::string& body) { return factory.createTreeFromText(xmlTree(body), "t.xml"); }
+};
+
 inline const char* letter(bt::Status s) {
   switch (s) {
     case bt::Status::Success: return "S";
@@ -91,6 +99,13 @@ inline const char* letter(bt::Status s) {
     case bt::Status::Running: return "R";
     default: return "I";
   }
+}
+
+/// A row of child statuses as letters ("SFR"), for test messages.
+inline std::string describe(const std::vector<bt::Status>& kids) {
+  std::string s;
+  for (bt::Status k : kids) s += letter(k);
+  return s;
 }
 
 }  // namespace bt_test

@@ -12,6 +12,7 @@
 
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 using test_support::readAll;
@@ -21,8 +22,8 @@ using test_support::waitExit;
 namespace {
 
 // Small and quick: spiral search (no model), two seeds, two insertions each.
-std::vector<std::string> runArgs(const std::string& out) {
-  return {SKILL_HARNESS_EXE, "run", std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json", "--out", out,
+std::vector<std::string> killRunArgs(const std::string& out) {
+  return {test_support::harnessExe(), "run", test_support::sourceDir() + "/experiments/peg_ring.json", "--out", out,
           "--seeds", "1..2", "--jobs", "2", "--quiet", "--set", "trials.insertions=2", "--set",
           "table.checkpoints=[0,1]", "--set", "table.window=1", "--set", "policy.type=spiral"};
 }
@@ -42,9 +43,9 @@ long long trialLines(const std::string& runs_dir) {
 TEST_CASE("harness run killed with SIGKILL then resumed equals an uninterrupted run") {
   test_support::TempDir dir;
   const std::string ref = dir.file("reference"), killed = dir.file("killed");
-  REQUIRE(waitExit(spawn(runArgs(ref))) == 0);
+  REQUIRE(waitExit(spawn(killRunArgs(ref))) == 0);
   // Kill once at least one trial is logged but the batch is not finished (4 trials in all).
-  const pid_t child = spawn(runArgs(killed));
+  const pid_t child = spawn(killRunArgs(killed));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (trialLines(killed + "/runs") < 1 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -52,10 +53,10 @@ TEST_CASE("harness run killed with SIGKILL then resumed equals an uninterrupted 
   CHECK(waitExit(child) == -SIGKILL);
   CHECK_FALSE(fs::exists(killed + "/summary.json"));
   // A plain run refuses the used directory; --resume finishes it.
-  CHECK(test_support::runCommand("'" + std::string(SKILL_HARNESS_EXE) + "' run '" + SKILL_SOURCE_DIR +
+  CHECK(test_support::runCommand("'" + test_support::harnessExe() + "' run '" + test_support::sourceDir() +
                                  "/experiments/peg_ring.json' --out '" + killed + "' --quiet")
             .exit_code == 2);
-  auto resume = runArgs(killed);
+  auto resume = killRunArgs(killed);
   resume.push_back("--resume");
   REQUIRE(waitExit(spawn(resume)) == 0);
   CHECK(readAll(killed + "/summary.json") == readAll(ref + "/summary.json"));

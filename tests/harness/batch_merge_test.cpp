@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kSweep = R"(, "sweep": {"touch.speed_m_per_s": [0.05, 0.1], "touch.trials": [2, 3]})";
+const char* kMergeSweep = R"(, "sweep": {"touch.speed_m_per_s": [0.05, 0.1], "touch.trials": [2, 3]})";
 
 void runShard(const std::string& exp, const std::string& out, const std::string& shard, bool resume = false) {
   auto o = batch_test::options(exp, out, 2);
@@ -35,7 +35,7 @@ std::map<std::string, std::string> runFiles(const std::string& dir) {
 
 TEST_CASE("merged shards are byte-identical to the unsharded batch") {
   test_support::TempDir dir;
-  const auto exp = batch_test::writeExperiment(dir, kSweep);
+  const auto exp = batch_test::writeExperiment(dir, kMergeSweep);
   runShard(exp, dir.file("whole"), "");
   for (int n : {1, 2, 5, 13}) {  // 13 > the 12 runs: some shards are empty
     std::vector<std::string> shards;
@@ -55,7 +55,7 @@ TEST_CASE("merged shards are byte-identical to the unsharded batch") {
 
 TEST_CASE("merge refuses missing duplicate foreign or unfinished shards") {
   test_support::TempDir dir;
-  const auto exp = batch_test::writeExperiment(dir, kSweep);
+  const auto exp = batch_test::writeExperiment(dir, kMergeSweep);
   runShard(exp, dir.file("a1"), "1/3");
   runShard(exp, dir.file("a2"), "2/3");
   runShard(exp, dir.file("a3"), "3/3");

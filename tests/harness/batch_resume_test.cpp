@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kSweep = R"(, "sweep": {"touch.speed_m_per_s": [0.05, 0.1]})";
+const char* kResumeSweep = R"(, "sweep": {"touch.speed_m_per_s": [0.05, 0.1]})";
 
 BatchReport run(const std::string& exp, const std::string& out, int jobs, bool resume = false) {
   auto o = batch_test::options(exp, out, jobs);
@@ -44,7 +44,7 @@ std::map<std::string, std::string> deterministicFiles(const std::string& dir) {
 
 TEST_CASE("results are byte-identical whatever the number of jobs") {
   test_support::TempDir dir;
-  const auto exp = batch_test::writeExperiment(dir, kSweep);
+  const auto exp = batch_test::writeExperiment(dir, kResumeSweep);
   run(exp, dir.file("j1"), 1);
   for (int jobs : {2, 3, 6}) {
     const std::string out = dir.file("j" + std::to_string(jobs));
@@ -58,7 +58,7 @@ TEST_CASE("results are byte-identical whatever the number of jobs") {
 
 TEST_CASE("kill -9 at any moment then resume gives the uninterrupted bytes") {
   test_support::TempDir dir;
-  const auto exp = batch_test::writeExperiment(dir, std::string(kSweep) + R"(, "faults": {"trial_sleep_ms": 25})");
+  const auto exp = batch_test::writeExperiment(dir, std::string(kResumeSweep) + R"(, "faults": {"trial_sleep_ms": 25})");
   run(exp, dir.file("reference"), 2);
   const auto reference = deterministicFiles(dir.file("reference"));
   // 6 runs x 3 trials x 25 ms on 2 workers: about 250 ms. Kill at spread-out moments, one before any record.
@@ -140,7 +140,7 @@ TEST_CASE("resume refuses other inputs and a plain run refuses a used directory"
 TEST_CASE("failed trials and failed runs are recorded and counted and the batch goes on") {
   test_support::TempDir dir;
   const auto exp = batch_test::writeExperiment(
-      dir, std::string(kSweep) + R"(, "faults": {"error_trial": 2, "throw_in_group": "touch.speed_m_per_s=0.1"})");
+      dir, std::string(kResumeSweep) + R"(, "faults": {"error_trial": 2, "throw_in_group": "touch.speed_m_per_s=0.1"})");
   const auto report = run(exp, dir.file("out"), 2);
   CHECK(report.runs_executed == 6);
   CHECK(report.runs_failed == 3);
@@ -167,7 +167,7 @@ TEST_CASE("failed trials and failed runs are recorded and counted and the batch 
 TEST_CASE("a run that crashes fails alone and the batch goes on") {
   test_support::TempDir dir;
   const auto exp =
-      batch_test::writeExperiment(dir, std::string(kSweep) + R"(, "faults": {"crash_in_group": "touch.speed_m_per_s=0.05"})");
+      batch_test::writeExperiment(dir, std::string(kResumeSweep) + R"(, "faults": {"crash_in_group": "touch.speed_m_per_s=0.05"})");
   const auto report = run(exp, dir.file("out"), 2);
   CHECK(report.runs_failed == 3);
   const auto& s = report.summary;

@@ -9,13 +9,14 @@
 #include "harness/batch/batch_runner.hpp"
 #include "support/temp_dir.hpp"
 #include "touch_task.hpp"
+#include "support/paths.hpp"
 
 namespace batch_test {
 
 /// `extra` is appended inside the experiment object (", \"sweep\": {...}", ", \"faults\": {...}").
 inline std::string writeExperiment(const test_support::TempDir& dir, const std::string& extra = "") {
   touch_test::registerTouchTask();
-  common::Json world = common::readJsonFile(std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json");
+  common::Json world = common::readJsonFile(test_support::sourceDir() + "/worlds/tabletop.json");
   world.erase("parts");
   dir.write("world.json", world.dump(2));
   return dir.write("exp.json", R"({

@@ -14,14 +14,15 @@
 #include "common/json_file.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 using test_support::readAll;
 
 namespace {
 
-std::vector<std::string> runArgs(const std::string& out, const std::vector<std::string>& more = {}) {
-  std::vector<std::string> a{SKILL_HARNESS_EXE, "run", std::string(SKILL_SOURCE_DIR) + "/experiments/wiping/nominal.json",
+std::vector<std::string> wipingRunArgs(const std::string& out, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> a{test_support::harnessExe(), "run", test_support::sourceDir() + "/experiments/wiping/nominal.json",
                              "--out", out, "--seeds", "1..10", "--jobs", "2", "--quiet", "--set", "max_sim_time_s=4"};
   a.insert(a.end(), more.begin(), more.end());
   return a;
@@ -49,7 +50,7 @@ std::size_t logsIn(const std::string& runs) {
 TEST_CASE("a wiping batch resumed after SIGKILL and merged from shards equals an uninterrupted run") {
   test_support::TempDir dir;
   const std::string ref = dir.file("reference"), killed = dir.file("killed");
-  REQUIRE(test_support::waitExit(test_support::spawn(runArgs(ref))) == 0);
+  REQUIRE(test_support::waitExit(test_support::spawn(wipingRunArgs(ref))) == 0);
   const auto reference = resultFiles(ref);
   CHECK(logsIn(ref + "/runs") == 10);
   const auto summary = common::readJsonFile(ref + "/summary.json");
@@ -58,7 +59,7 @@ TEST_CASE("a wiping batch resumed after SIGKILL and merged from shards equals an
   CHECK(summary.at("errors").at("runs") == 0);
 
   // Killed once a few runs are done and others are under way.
-  const pid_t child = test_support::spawn(runArgs(killed));
+  const pid_t child = test_support::spawn(wipingRunArgs(killed));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (logsIn(killed + "/runs") < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -66,14 +67,14 @@ TEST_CASE("a wiping batch resumed after SIGKILL and merged from shards equals an
   CHECK(test_support::waitExit(child) == -SIGKILL);
   CHECK_FALSE(fs::exists(killed + "/summary.json"));
   CHECK(logsIn(killed + "/runs") < 10);
-  REQUIRE(test_support::waitExit(test_support::spawn(runArgs(killed, {"--resume"}))) == 0);
+  REQUIRE(test_support::waitExit(test_support::spawn(wipingRunArgs(killed, {"--resume"}))) == 0);
   CHECK(resultFiles(killed) == reference);
 
   // Three shards, one of them run with a single job, merged.
   std::vector<std::string> shards;
   for (int k = 1; k <= 3; ++k) {
     shards.push_back(dir.file("shard" + std::to_string(k)));
-    auto args = runArgs(shards.back(), {"--shard", std::to_string(k) + "/3"});
+    auto args = wipingRunArgs(shards.back(), {"--shard", std::to_string(k) + "/3"});
     if (k == 2) args[8] = "1";  // --jobs 1
     REQUIRE(test_support::waitExit(test_support::spawn(args)) == 0);
   }
@@ -85,7 +86,7 @@ TEST_CASE("a wiping batch resumed after SIGKILL and merged from shards equals an
 
 TEST_CASE("a wiping run with a missing or wrong skill file exits 2 and leaves no result folder") {
   test_support::TempDir dir;
-  const std::string exp = std::string(SKILL_SOURCE_DIR) + "/experiments/wiping/nominal.json";
+  const std::string exp = test_support::sourceDir() + "/experiments/wiping/nominal.json";
   for (const std::string& set : {std::string("skills.skill3_stroke=nowhere.json"),
                                  std::string("tree=../../worlds/tabletop.json"), std::string("world.dt_s=-1")}) {
     INFO(set);

@@ -10,6 +10,7 @@
 
 #include "common/json_file.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -18,8 +19,8 @@ struct Run {
   std::string out;
 };
 
-Run harness(const std::string& args) {
-  const std::string command = std::string(SKILL_HARNESS_EXE) + " " + args + " 2>&1";
+Run probeHarness(const std::string& args) {
+  const std::string command = test_support::harnessExe() + " " + args + " 2>&1";
   Run run{0, ""};
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
@@ -30,12 +31,12 @@ Run harness(const std::string& args) {
   return run;
 }
 
-const std::string kWorld = std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json";
+const std::string kWorld = test_support::sourceDir() + "/worlds/peg_ring.json";
 
 }  // namespace
 
 TEST_CASE("probe prints one JSON line with the ground truth and the wrench", "[harness][probe]") {
-  const auto inside = harness("probe " + kWorld + " --offset 0.0005,0");
+  const auto inside = probeHarness("probe " + kWorld + " --offset 0.0005,0");
   REQUIRE(inside.exit_code == 0);
   const auto j = common::parseJsonText(inside.out, "probe output");
   CHECK(j.at("inserted").get<bool>());
@@ -43,7 +44,7 @@ TEST_CASE("probe prints one JSON line with the ground truth and the wrench", "[h
   for (const char* key : {"contact_time_s", "steps", "steps_per_second"}) CHECK(j.at(key).is_number());
   CHECK(inside.out.find('\n') == inside.out.size() - 1);
 
-  const auto on_top = harness("probe " + kWorld + " --offset 0,-0.003");
+  const auto on_top = probeHarness("probe " + kWorld + " --offset 0,-0.003");
   REQUIRE(on_top.exit_code == 0);
   const auto k = common::parseJsonText(on_top.out, "probe output");
   CHECK_FALSE(k.at("inserted").get<bool>());
@@ -52,7 +53,7 @@ TEST_CASE("probe prints one JSON line with the ground truth and the wrench", "[h
 }
 
 TEST_CASE("probe applies --set to the world", "[harness][probe]") {
-  const auto run = harness("probe " + kWorld + " --offset 0.0005,0 --set contact.model=hunt_crossley");
+  const auto run = probeHarness("probe " + kWorld + " --offset 0.0005,0 --set contact.model=hunt_crossley");
   REQUIRE(run.exit_code == 0);
   CHECK(common::parseJsonText(run.out, "probe output").at("contact_model") == "hunt_crossley");
 }
@@ -62,27 +63,27 @@ TEST_CASE("probe rejects bad input with exit code 2 and one line", "[harness][pr
                                           "probe " + kWorld + " --offset 0,0 --set ring.pieces=3",
                                           "probe " + kWorld + " --offset 0,0 --set contact.modle=rigid",
                                           "probe /no/such/world.json --offset 0,0",
-                                          "probe " + std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json --offset 0,0",
+                                          "probe " + test_support::sourceDir() + "/worlds/tabletop.json --offset 0,0",
                                           "probe " + kWorld + " --offset 1e300,0",
                                           "probe " + kWorld + " --offset 0,0.5",
                                           "probe " + kWorld + " --grid 0,2,3 --out /tmp/never.csv"};
   for (const std::string& args : cases) {
-    const auto run = harness(args);
+    const auto run = probeHarness(args);
     INFO(args << " -> " << run.out);
     CHECK(run.exit_code == 2);
     CHECK(run.out.find('\n') == run.out.size() - 1);
   }
   // An offset off the table is named as such (the table top is 0.8 m across, the ring at its centre).
-  const auto off = harness("probe " + kWorld + " --offset 0,0.5");
+  const auto off = probeHarness("probe " + kWorld + " --offset 0,0.5");
   CHECK(off.out.find("--offset: the peg would come down off the table: the table top reaches 0.4 m in x and 0.4 m in y") !=
         std::string::npos);
-  CHECK(harness("probe " + kWorld + " --offset 0,0.39").exit_code != 2);
+  CHECK(probeHarness("probe " + kWorld + " --offset 0,0.39").exit_code != 2);
 }
 
 TEST_CASE("probe --grid writes one CSV row per probe, offsets in the annulus, same seed same file", "[harness][probe]") {
   const test_support::TempDir tmp;
   const std::string dir = tmp.path().string();
-  const auto run = harness("probe " + kWorld + " --grid 0.0002,0.003,6 --seed 5 --out " + dir + "/a.csv");
+  const auto run = probeHarness("probe " + kWorld + " --grid 0.0002,0.003,6 --seed 5 --out " + dir + "/a.csv");
   REQUIRE(run.exit_code == 0);
   const auto summary = common::parseJsonText(run.out, "probe summary");
   CHECK(summary.at("probes") == 6);
@@ -106,7 +107,7 @@ TEST_CASE("probe --grid writes one CSV row per probe, offsets in the annulus, sa
   }
   CHECK(rows == 6);
   CHECK(summary.at("inserted") == inserted);
-  REQUIRE(harness("probe " + kWorld + " --grid 0.0002,0.003,6 --seed 5 --out " + dir + "/b.csv").exit_code == 0);
+  REQUIRE(probeHarness("probe " + kWorld + " --grid 0.0002,0.003,6 --seed 5 --out " + dir + "/b.csv").exit_code == 0);
   auto slurp = [](const std::string& p) {
     std::ifstream f(p);
     return std::string(std::istreambuf_iterator<char>(f), {});
@@ -123,7 +124,7 @@ TEST_CASE("probe --grid rejects bad input with exit code 2 and one line, writing
         "probe " + kWorld + " --grid 0,0.002,2.5 --out " + out, "probe " + kWorld + " --grid 0,0.002,3",
         "probe " + kWorld + " --grid 0,0.002,3 --offset 0,0 --out " + out, "probe " + kWorld,
         "probe " + kWorld + " --offset 0,0 --out " + out}) {
-    const auto run = harness(args);
+    const auto run = probeHarness(args);
     INFO(args << " -> " << run.out);
     CHECK(run.exit_code == 2);
     CHECK(run.out.find('\n') == run.out.size() - 1);

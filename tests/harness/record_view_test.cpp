@@ -11,6 +11,7 @@
 #include "support/temp_dir.hpp"
 #include "tasks/peg_ring/record_json.hpp"
 #include "tasks/recording/trial_recording.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -19,7 +20,7 @@ using test_support::runHarness;
 
 // 2 seeds x 3 insertions, the default experiment otherwise.
 test_support::CommandResult shortRun(const std::string& out, const std::string& record) {
-  return runHarness("run '" + std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json' --out '" + out +
+  return runHarness("run '" + test_support::sourceDir() + "/experiments/peg_ring.json' --out '" + out +
                     "' --seeds 1..2 --jobs 2 --quiet --set trials.insertions=3 --set 'table.checkpoints=[0,2]' "
                     "--set table.window=1" + (record.empty() ? "" : " --record " + record));
 }
@@ -146,7 +147,7 @@ TEST_CASE("recording a wiping run changes none of its files and records the run 
   test_support::TempDir dir;
   // The nominal experiment cut at 6 s of simulation: the approach, the first stroke's press and its drive.
   const auto wipe = [&](const std::string& out, const std::string& record) {
-    return runHarness("run '" + std::string(SKILL_SOURCE_DIR) + "/experiments/wiping/nominal.json' --out '" + out +
+    return runHarness("run '" + test_support::sourceDir() + "/experiments/wiping/nominal.json' --out '" + out +
                       "' --seeds 1..1 --quiet --set max_sim_time_s=6" + (record.empty() ? "" : " --record " + record));
   };
   const std::string plain = dir.file("plain"), recorded = dir.file("recorded");

@@ -9,6 +9,7 @@
 
 #include "common/dir_lock.hpp"
 #include "workspace.hpp"
+#include "support/paths.hpp"
 
 using Catch::Matchers::Contains;
 using robustness::kTinyRun;
@@ -116,7 +117,7 @@ TEST_CASE("two runs started at once on one folder: one runs, the other is refuse
   int lock_refusals = 0;
   for (int i = 0; i < 20; ++i) {
     const std::string out = "o" + std::to_string(i);
-    const std::string run = robustness::sh(SKILL_HARNESS_EXE) + " run exp.json --jobs 1 --out " + out + " " + kTinyRun;
+    const std::string run = robustness::sh(test_support::harnessExe()) + " run exp.json --jobs 1 --out " + out + " " + kTinyRun;
     const auto r = test_support::runCommand(
         "cd " + robustness::sh(ws.path().string()) + "; " + run + " >a.log 2>&1 & a=$!; " + run +
         " >b.log 2>&1 & b=$!; wait $a; ra=$?; wait $b; rb=$?; echo $a $ra $b $rb");

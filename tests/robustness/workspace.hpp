@@ -12,12 +12,13 @@
 #include "common/json_file.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace robustness {
 
 namespace fs = std::filesystem;
 
-inline std::string shipped(const std::string& relative) { return (fs::path(SKILL_SOURCE_DIR) / relative).string(); }
+inline std::string shipped(const std::string& relative) { return (fs::path(test_support::sourceDir()) / relative).string(); }
 
 // Quoting for /bin/sh: one single-quoted word.
 inline std::string sh(const std::string& word) {
@@ -58,7 +59,7 @@ class Workspace {
 
   /// Runs `harness ARGS` with this folder as the working directory.
   test_support::CommandResult harness(const std::string& args) const {
-    return test_support::runCommand("cd " + sh(dir_.path().string()) + " && " + sh(SKILL_HARNESS_EXE) + " " + args);
+    return test_support::runCommand("cd " + sh(dir_.path().string()) + " && " + sh(test_support::harnessExe()) + " " + args);
   }
 
   /// The contract for bad input: `status` (2 unless told), one line containing `fragment`, nothing left behind.

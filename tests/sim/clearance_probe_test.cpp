@@ -9,7 +9,8 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using sim_test::kPi;
+
 
 void sweep(const sim::WorldSpec& spec) {
   for (int k = 0; k < 8; ++k) {

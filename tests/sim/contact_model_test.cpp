@@ -9,13 +9,9 @@
 
 namespace {
 
-const std::vector<std::string> kFreeZ = {"impedance.stiffness_n_per_m=[5000,5000,0]",
-                                         "impedance.damping_n_s_per_m=[150,150,60]"};
+using sim_test::kFreeZ;
+using sim_test::with;
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 }  // namespace
 

@@ -14,8 +14,12 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kPegRadiusM = 0.019, kHoleRadiusM = 0.020;
+using sim_test::kPi;
+using sim_test::kPegRadiusM;
+using sim_test::direction;
+using sim_test::centreOfPressure;
+
+constexpr double kHoleRadiusM = 0.020;
 
 double chordDistance(double d) {
   return (kHoleRadiusM * kHoleRadiusM - kPegRadiusM * kPegRadiusM - d * d) / (2 * d);
@@ -38,16 +42,6 @@ double crescentCentroid(double d) {
   return moment / area;
 }
 
-Eigen::Vector2d direction(int k) {
-  const double a = k * kPi / 4 + 0.1;
-  return {std::cos(a), std::sin(a)};
-}
-
-/// Centre of pressure in the plane of the end face (sensor frame: the face is L below the mount).
-Eigen::Vector2d centreOfPressure(const sim::Wrench& w, double z_m) {
-  const Eigen::Vector3d f = w.head<3>(), t = w.tail<3>();
-  return {(z_m * f.x() - t.y()) / f.z(), (t.x() + z_m * f.y()) / f.z()};
-}
 
 /// Returns the largest direction error (degrees).
 double checkCentreOfPressure(const sim::WorldSpec& spec, double max_direction_error_deg) {

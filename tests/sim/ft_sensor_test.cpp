@@ -6,13 +6,9 @@
 
 namespace {
 
-const std::vector<std::string> kFreeZ = {"impedance.stiffness_n_per_m=[5000,5000,0]",
-                                         "impedance.damping_n_s_per_m=[150,150,60]"};
+using sim_test::kFreeZ;
+using sim_test::with;
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 Eigen::Isometry3d tilted(const Eigen::Vector3d& position, double angle_rad, const Eigen::Vector3d& axis) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

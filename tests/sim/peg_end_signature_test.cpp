@@ -16,20 +16,12 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kPegRadiusM = 0.019;
+using sim_test::kPi;
+using sim_test::kPegRadiusM;
+using sim_test::direction;
+using sim_test::centreOfPressure;
 
-Eigen::Vector2d direction(int k) {
-  const double a = k * kPi / 4 + 0.1;  // off the polygon's symmetry axes
-  return {std::cos(a), std::sin(a)};
-}
 
-/// Where a single contact force's line of action crosses the plane z = z_m of the sensor frame:
-/// τ = p × F solved for p_x, p_y at p_z = z_m.
-Eigen::Vector2d centreOfPressure(const sim::Wrench& w, double z_m) {
-  const Eigen::Vector3d f = w.head<3>(), t = w.tail<3>();
-  return {(z_m * f.x() - t.y()) / f.z(), (t.x() + z_m * f.y()) / f.z()};
-}
 
 struct Sweep {
   double max_inserted_n = 0;  ///< max over inserted presses of |w − w_centre|

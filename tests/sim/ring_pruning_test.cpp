@@ -12,7 +12,8 @@
 #include "sim_test_support.hpp"
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+
+using sim_test::kPi;
 }
 
 TEST_CASE("pruned ring narrow phase reproduces the unpruned presses", "[sim][pruning]") {

@@ -11,7 +11,8 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using sim_test::kPi;
+
 
 sim::WorldSpec armWorld(std::vector<std::string> overrides = {}) {
   overrides.insert(overrides.begin(), "robot=robots/cobot6.json");

@@ -1,14 +1,41 @@
 #pragma once
 // Helpers shared by the sim tests: the committed worlds, and variants of them built in code.
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "common/json_file.hpp"
 #include "sim/world.hpp"
+#include "support/paths.hpp"
 
 namespace sim_test {
 
-inline std::string worldPath(const std::string& name) { return std::string(SKILL_SOURCE_DIR) + "/worlds/" + name; }
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPegRadiusM = 0.019;  ///< worlds/peg_ring.json's peg
+
+/// The impedance of the physics tests: stiff laterally, free along z (the press is a force, not a pose).
+inline const std::vector<std::string> kFreeZ = {"impedance.stiffness_n_per_m=[5000,5000,0]",
+                                                "impedance.damping_n_s_per_m=[150,150,60]"};
+
+inline std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// The k-th of eight horizontal directions, turned 0.1 rad off the ring's symmetry axes.
+inline Eigen::Vector2d direction(int k) {
+  const double a = k * kPi / 4 + 0.1;
+  return {std::cos(a), std::sin(a)};
+}
+
+/// Where a single contact force's line of action crosses the plane z = z_m of the sensor frame:
+/// τ = p × F solved for p_x, p_y at p_z = z_m.
+inline Eigen::Vector2d centreOfPressure(const sim::Wrench& w, double z_m) {
+  const Eigen::Vector3d f = w.head<3>(), t = w.tail<3>();
+  return {(z_m * f.x() - t.y()) / f.z(), (t.x() + z_m * f.y()) / f.z()};
+}
+
+inline std::string worldPath(const std::string& name) { return test_support::sourceDir() + "/worlds/" + name; }
 
 /// worlds/peg_ring.json has a realistic F/T sensor (noise, drifting bias); the physics tests read the wrench
 /// through an ideal one, and a test's own overrides come after these (ft_sensor_test sets its noise).

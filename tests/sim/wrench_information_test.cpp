@@ -15,7 +15,8 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using sim_test::kPi;
+
 
 struct Landing {
   double distance_m, angle_rad;  ///< truth (evaluation only)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#include "support/paths.hpp"
 
 namespace test_support {
 
@@ -30,7 +31,7 @@ inline CommandResult runCommand(const std::string& command) {
 
 /// The harness binary under test, with arguments appended.
 inline CommandResult runHarness(const std::string& args) {
-  return runCommand(std::string("'") + SKILL_HARNESS_EXE + "' " + args);
+  return runCommand(std::string("'") + test_support::harnessExe() + "' " + args);
 }
 
 /// Starts argv[0] with `args` (stdout to /dev/null) without waiting: for tests that kill it.

@@ -12,6 +12,7 @@
 #include "bls/penrose.hpp"
 #include "common/random.hpp"
 #include "tasks/peg_ring/spec.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -152,7 +153,7 @@ static void checkGrevilleAgainstBatch(double tolerance, bool expect_new_directio
   // 100 eps kappa(A~)^2. (Between them, at 3e-3 or 1e-4, it is off by ~0.1: the recursion stores a, not
   // a P, for second-branch rows, so its later c = a - a P is taken against P = A+ A of a matrix that differs
   // from A~ by those rows' c; exact only while such c are 0 or no later row adds a direction.)
-  const auto experiment = tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json");
+  const auto experiment = tasks::peg_ring::loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring.json");
   bls::Config config = experiment.policy.bls;
   config.update = bls::UpdateMethod::greville;
   config.ridge = 0.0;  // Greville keeps A+ (no ridge): the initial weights must be A+ Y as well

@@ -11,6 +11,7 @@
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/policy.hpp"
 #include "tasks/peg_ring/ring_truth.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -60,7 +61,7 @@ tasks::peg_ring::PegRingSpec locateSpec(std::vector<std::string> extra = {}) {
   std::vector<std::string> overrides = {"policy.relabel=located_centre", "policy.type=torque_direction",
                                         "robot.repeatability_m=0", "robot.grasp_offset_m=0", "robot.grasp_tilt_rad=0"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring_paper.json", overrides);
+  return tasks::peg_ring::loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring_paper.json", overrides);
 }
 
 // Offsets inside the region from which the descent slides into the hole (up to about 1.1 mm).

@@ -6,12 +6,13 @@
 #include "tasks/peg_ring/record_json.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/spec.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
 namespace {
 
-constexpr int kInsertions = 3;
+constexpr int kBlindInsertions = 3;
 
 /// The ring "stands" 25 mm away and tilted: an oracle that reads it goes nowhere near the hole.
 void garbage(sim::GroundTruth& truth) {
@@ -29,9 +30,9 @@ struct Run {
 
 Run run(const std::string& policy, bool corrupt, const std::string& extra = "policy.relabel=paper") {
   const PegRingSpec spec = loadPegRingSpec(
-      std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
-      {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
-       "table.window=" + std::to_string(kInsertions), "policy.type=" + policy, "trials.max_attempts=6", extra});
+      test_support::sourceDir() + "/experiments/peg_ring.json",
+      {"trials.insertions=" + std::to_string(kBlindInsertions), "table.checkpoints=[0]",
+       "table.window=" + std::to_string(kBlindInsertions), "policy.type=" + policy, "trials.max_attempts=6", extra});
   Run out;
   RunCallbacks callbacks{[&](const RunHeader& h) { out.log += toJson(h).dump() + "\n"; },
                          [&](const TrialRecord& t) {
@@ -68,5 +69,5 @@ TEST_CASE("peg-ring: the oracle is fooled by garbage truth (the corruption reach
   // The evaluation reads the real truth: each trial's fresh world logs the same true centre in both runs (the
   // free ring then moves where the fooled oracle pushes it, so later centres may differ).
   CHECK(fooled.start_centres == honest.start_centres);
-  CHECK(honest.start_centres.size() == static_cast<std::size_t>(kInsertions));
+  CHECK(honest.start_centres.size() == static_cast<std::size_t>(kBlindInsertions));
 }

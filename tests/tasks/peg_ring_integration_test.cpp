@@ -9,6 +9,7 @@
 #include "tasks/peg_ring/bls_policy.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/summary.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -25,7 +26,7 @@ struct ShortRun {
 
 ShortRun makeRun(const std::string& policy, int insertions = kInsertions) {
   ShortRun r;
-  r.spec = tasks::peg_ring::loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+  r.spec = tasks::peg_ring::loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring.json",
                                      {"trials.insertions=" + std::to_string(insertions), "table.checkpoints=[0]",
                                       "table.window=" + std::to_string(insertions), "policy.type=" + policy});
   runPegRing(r.spec, policy, 1,
@@ -65,7 +66,7 @@ std::vector<AttemptObservation> observations(const TrialRecord& t) {
 TEST_CASE("the depth success rule ignores the wrench and agrees with the ground truth on every attempt") {
   // h2 = 1 mN: under the force rule almost nothing would count as inserted. The depth rule does not read it.
   tasks::peg_ring::PegRingSpec spec = tasks::peg_ring::loadPegRingSpec(
-      std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+      test_support::sourceDir() + "/experiments/peg_ring.json",
       {"trials.insertions=12", "table.checkpoints=[0]", "table.window=12", "policy.type=bls_frozen",
        "sensing.success_rule=depth", "sensing.success_threshold_n=0.001"});
   RunLog log;

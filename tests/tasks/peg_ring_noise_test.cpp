@@ -14,13 +14,14 @@
 #include "tasks/peg_ring/spec.hpp"
 #include "tasks/peg_ring/run.hpp"
 #include "tasks/peg_ring/summary.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
 TEST_CASE("peg ring sensing survives unfiltered noise of 1 N and 0.03 N m") {
   constexpr int kInsertions = 20;
   const auto spec = tasks::peg_ring::loadPegRingSpec(
-      std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+      test_support::sourceDir() + "/experiments/peg_ring.json",
       {"trials.insertions=" + std::to_string(kInsertions), "table.checkpoints=[0]",
        "table.window=" + std::to_string(kInsertions), "world.sensor.force_noise_std_n=1.0",
        "world.sensor.torque_noise_std_nm=0.03", "world.sensor.lowpass_cutoff_hz=0", "policy.type=bls_frozen"});

@@ -9,10 +9,11 @@
 #include "dmp/skill_file.hpp"
 #include "support/temp_dir.hpp"
 #include "tasks/wiping/spec.hpp"
+#include "support/paths.hpp"
 
 namespace wiping_test {
 
-inline std::string sourcePath(const std::string& relative) { return std::string(SKILL_SOURCE_DIR) + "/" + relative; }
+inline std::string sourcePath(const std::string& relative) { return test_support::sourceDir() + "/" + relative; }
 
 /// A skill fitted (closed-form LWR) to one minimum-jerk demo through `knots` (3 x K) at `fractions`.
 inline dmp::SkillSpec minJerkSkill(const Eigen::MatrixXd& knots, const std::vector<double>& fractions,
