@@ -40,13 +40,8 @@ void addRunCommand(CLI::App& app) {
     b.quiet = opt->quiet;
     const batch::BatchReport report = batch::runBatch(b, std::cerr);
     std::cout << batch::reportScreen(report) << std::flush;
-    // Failed runs are results too (summary.json lists them), but not a success.
-    const auto failed = report.summary.at("errors").at("runs").get<std::size_t>();
-    const std::string where = " (see failed_runs in " + report.out_dir + "/summary.json)";
-    if (failed > 0 && failed >= report.runs_total) throw ExitStatus(kExitAllRunsFailed, "every run failed" + where);
-    if (failed > 0)
-      throw ExitStatus(kExitSomeRunsFailed,
-                       std::to_string(failed) + " of " + std::to_string(report.runs_total) + " runs failed" + where);
+    const batch::RunVerdict verdict = batch::runVerdict(report);
+    if (verdict.exit_code != 0) throw ExitStatus(verdict.exit_code, verdict.message);
   });
 }
 

@@ -40,6 +40,8 @@ const std::map<std::string, Validator>& validators() {
   return table;
 }
 
+}  // namespace
+
 void validateFile(const std::string& path) {
   const auto endsWith = [&](const char* suffix) {
     const std::size_t n = std::strlen(suffix);
@@ -64,8 +66,6 @@ void validateFile(const std::string& path) {
     throw common::InputError({path, 0, 0, "kind"}, "unknown kind '" + kind->get<std::string>() + "'");
   it->second(path, doc);
 }
-
-}  // namespace
 
 void addValidateCommand(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();

@@ -2,8 +2,10 @@
 // One file per subcommand under harness/commands/. Each add*Command registers its options and callback.
 // Callbacks signal bad input by throwing common::InputError; main() turns that into one line and exit 2.
 #include <CLI/CLI.hpp>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace harness {
 
@@ -43,6 +45,15 @@ void addTreeCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+
+/// The functions behind `validate`, `table` and `compare`, for programs that embed the harness (the Python
+/// module): each throws common::InputError with the one line the CLI prints after "harness: ".
+/// Checks one file as `harness validate FILE` does.
+void validateFile(const std::string& path);
+/// Prints what `harness table DIR... [--paper]` prints, one directory at a time.
+void writeTables(std::ostream& out, const std::vector<std::string>& dirs, bool paper);
+/// What `harness compare DIR... [--against GROUP]` prints (`against` empty: groups matched by name).
+std::string compareText(const std::vector<std::string>& dirs, const std::string& against);
 
 /// Builds the whole CLI. Exposed so tests can parse argument vectors in-process.
 void buildCli(CLI::App& app);

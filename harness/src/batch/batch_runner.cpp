@@ -9,6 +9,7 @@
 #include "common/dir_lock.hpp"
 #include "common/path_probe.hpp"
 #include "harness/batch/manifest.hpp"
+#include "harness/commands.hpp"
 #include "harness/batch/process_pool.hpp"
 #include "harness/batch/progress.hpp"
 #include "harness/batch/result_writer.hpp"
@@ -183,6 +184,15 @@ BatchReport runBatch(const BatchOptions& o, std::ostream& progress_out) {
     lock.releaseAndRemoveIfUnused();  // refused before writing anything: no folder left behind
     throw;
   }
+}
+
+RunVerdict runVerdict(const BatchReport& r) {
+  // Failed runs are results too (summary.json lists them), but not a success.
+  const auto failed = r.summary.at("errors").at("runs").get<std::size_t>();
+  const std::string where = " (see failed_runs in " + r.out_dir + "/summary.json)";
+  if (failed > 0 && failed >= r.runs_total) return {kExitAllRunsFailed, "every run failed" + where};
+  if (failed > 0) return {kExitSomeRunsFailed, std::to_string(failed) + " of " + std::to_string(r.runs_total) + " runs failed" + where};
+  return {};
 }
 
 std::string reportScreen(const BatchReport& r) {

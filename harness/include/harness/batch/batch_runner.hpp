@@ -60,6 +60,14 @@ struct BatchReport {
 /// of something else, and for an --out another process holds (DIR/.lock, common::DirLock, held throughout).
 BatchReport runBatch(const BatchOptions& options, std::ostream& progress);
 
+/// How `harness run` ends after a batch that wrote its results: exit 0 with no message when every run is done,
+/// else 3 (some runs failed) or 4 (all did) and the one line it prints.
+struct RunVerdict {
+  int exit_code = 0;
+  std::string message;
+};
+RunVerdict runVerdict(const BatchReport& report);
+
 /// The closing lines: table, errors, runs, wall time, simulated time, steps/s.
 std::string reportScreen(const BatchReport& report);
 

@@ -45,19 +45,15 @@ void BlsPolicy::calibrate(const std::vector<LabelledSample>& samples) {
 }
 
 Eigen::Vector2d BlsPolicy::nextPoint(const AttemptObservation& failed, int) {
-  Eigen::Vector2d step = clipCorrection(*predictCorrection(failed.wrench), spec_.max_correction_m);
-  if (step.dot(last_step_m_) < 0) step = clipCorrection(step, spec_.reversal_step_ratio * last_step_m_.norm());
-  const Eigen::Vector2d next = spec_.search_disk_clip
-                                   ? Eigen::Vector2d(start_m_ + clipCorrection(failed.point_m + step - start_m_,
-                                                                               spec_.search_radius_m))
-                                   : Eigen::Vector2d(failed.point_m + step);
-  last_step_m_ = next - failed.point_m;
-  return next;
+  return step_.next(spec_, failed.point_m, *predictCorrection(failed.wrench));
 }
 
 void BlsPolicy::endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) {
   if (!succeeded || spec_.type == PolicyType::BlsFrozen) return;
-  const auto samples = relabelAttempts(attempts);
+  learn(relabelAttempts(attempts));
+}
+
+void BlsPolicy::learn(const std::vector<LabelledSample>& samples) {
   if (samples.empty()) return;
   Eigen::MatrixXd X, Y;
   toRows(samples, spec_, X, Y);

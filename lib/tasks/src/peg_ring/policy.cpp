@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "tasks/peg_ring/bls_policy.hpp"
+#include "tasks/peg_ring/external_policy.hpp"
 #include "tasks/peg_ring/reference_policies.hpp"
 #include "tasks/peg_ring/search_policies.hpp"
 
@@ -26,6 +27,7 @@ std::unique_ptr<Policy> makePolicy(const PolicySpec& spec, std::uint64_t seed,
     case PolicyType::Oracle:
       if (!true_centre) throw std::logic_error("the oracle policy needs the ring's true centre");
       return std::make_unique<OraclePolicy>(std::move(true_centre));
+    case PolicyType::External: return makeExternalPolicy(spec, seed);
   }
   throw std::logic_error("unknown policy type");
 }

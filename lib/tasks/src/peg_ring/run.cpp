@@ -116,6 +116,7 @@ RunTotals runPegRing(const PegRingSpec& spec, const std::string& group, std::uin
   const sim::World setup_world(world_spec, cal_seed);
   PolicySpec policy_spec = spec.policy;
   policy_spec.tool_tip_in_sensor_m = setup_world.flangeToToolTip().translation();
+  policy_spec.run_seed = seed;
   auto policy = makePolicy(policy_spec, common::mixSeed(seed, kPolicyStream), [&live, &callbacks] {
     sim::GroundTruth truth = live->world().groundTruth();
     if (callbacks.corrupt_policy_truth) callbacks.corrupt_policy_truth(truth);

@@ -6,18 +6,20 @@
 #include "common/enum_names.hpp"
 #include "dmp/skill_file.hpp"
 #include "tasks/node_registry.hpp"
+#include "tasks/peg_ring/external_policy.hpp"
 #include "tasks/peg_ring/nodes.hpp"
 
 namespace tasks::peg_ring {
 namespace {
 
-constexpr common::EnumNames<PolicyType, 7> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
+constexpr common::EnumNames<PolicyType, 8> kPolicyTypeNames{{{PolicyType::Bls, "bls"},
                                                              {PolicyType::BlsRecursiveRidge, "bls_rr"},
                                                              {PolicyType::BlsFrozen, "bls_frozen"},
                                                              {PolicyType::Spiral, "spiral"},
                                                              {PolicyType::Random, "random"},
                                                              {PolicyType::TorqueDirection, "torque_direction"},
-                                                             {PolicyType::Oracle, "oracle"}}};
+                                                             {PolicyType::Oracle, "oracle"},
+                                                             {PolicyType::External, "external"}}};
 constexpr common::EnumNames<SuccessRule, 2> kSuccessRuleNames{{{SuccessRule::Force, "force"},
                                                               {SuccessRule::Depth, "depth"}}};
 constexpr common::EnumNames<DisturbanceSpec::Type, 3> kDisturbanceTypeNames{
@@ -28,6 +30,10 @@ constexpr common::EnumNames<DisturbanceSpec::Type, 3> kDisturbanceTypeNames{
 PolicySpec parsePolicy(const common::JsonReader& r) {
   PolicySpec p;
   p.type = common::readEnum(r, "type", kPolicyTypeNames);
+  // Refused here, before a batch writes anything, where no program supplied the model (the CLI never does).
+  if (p.type == PolicyType::External && !hasCorrectionModelFactory())
+    throw r.error("type", "'external' is a model supplied by a program that embeds the harness "
+                          "(skill_harness.run(policy=...)); none is installed here");
   if (r.has("bls")) {
     const auto b = r.object("bls");
     for (const char* derived : {"update", "seed"})

@@ -10,6 +10,7 @@
 //                  learned incrementally: `bls` by Greville's update (eq. 17–20), `bls_rr` by the exact
 //                  recursive ridge update; `bls_frozen` never learns after calibration.
 #include "bls/broad_learning_system.hpp"
+#include "tasks/peg_ring/correction_step.hpp"
 #include "tasks/peg_ring/policy.hpp"
 
 namespace tasks::peg_ring {
@@ -19,12 +20,12 @@ class BlsPolicy final : public Policy {
   BlsPolicy(const PolicySpec& spec, std::uint64_t seed);
   const char* name() const override { return policyTypeName(spec_.type); }
   void calibrate(const std::vector<LabelledSample>& samples) override;
-  void beginInsertion(const Eigen::Vector2d& start_point_m) override {
-    start_m_ = start_point_m;
-    last_step_m_.setZero();
-  }
+  void beginInsertion(const Eigen::Vector2d& start_point_m) override { step_.begin(start_point_m); }
   Eigen::Vector2d nextPoint(const AttemptObservation& failed, int attempt) override;
   void endInsertion(const std::vector<AttemptObservation>& attempts, bool succeeded) override;
+  /// Folds labelled samples into the model by the policy's update (what endInsertion does with the relabelled
+  /// attempts; bls_frozen's endInsertion never calls it). No samples: nothing.
+  void learn(const std::vector<LabelledSample>& samples);
   std::optional<Eigen::Vector2d> predictCorrection(const Wrench& wrench) const override;
   int modelSamples() const override { return static_cast<int>(model_.samples()); }
   int modelNewDirections() const override { return new_directions_; }
@@ -33,8 +34,7 @@ class BlsPolicy final : public Policy {
  private:
   PolicySpec spec_;
   bls::BroadLearningSystem model_;
-  Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d last_step_m_ = Eigen::Vector2d::Zero();  ///< this insertion's previous step (0 before any)
+  CorrectionStep step_;
   int new_directions_ = 0;
 };
 

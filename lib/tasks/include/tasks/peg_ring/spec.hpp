@@ -18,7 +18,8 @@
 namespace tasks::peg_ring {
 
 /// `oracle` reads the ring's true centre: a reference floor, never a method (see reference_policies.hpp).
-enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random, TorqueDirection, Oracle };
+/// `external` forwards to a model the embedding program supplies (external_policy.hpp; the Python module).
+enum class PolicyType { Bls, BlsRecursiveRidge, BlsFrozen, Spiral, Random, TorqueDirection, Oracle, External };
 const char* policyTypeName(PolicyType type);
 
 struct PolicySpec {
@@ -59,6 +60,8 @@ struct PolicySpec {
   /// Not a file key: the peg tip's position in the sensor frame, from the tool description (run.cpp sets it
   /// from the world's tool; the tool_frame and contact_polar maps use it).
   Eigen::Vector3d tool_tip_in_sensor_m = Eigen::Vector3d(0, 0, -0.08);
+  /// Not a file key: the run's seed (run.cpp sets it; an external policy's model is told it).
+  std::uint64_t run_seed = 0;
 };
 
 /// Where the first insertion of a trial starts: uniform over the annulus r in [min, max] around the ring
