@@ -6,6 +6,8 @@ BUILD ?= build/release
 WERROR ?= $(if $(CI),ON,OFF)
 EXPERIMENT ?= experiments/peg_ring_paper.json
 RUN_OUT ?= out/peg_ring
+# The interpreter whose Debian packages (NumPy, scikit-learn, PyTorch) scripts/install-deps installs.
+PYTHON ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
 
 .PHONY: deps configure build run test bench sanitize fuzz format clean
 
@@ -25,8 +27,9 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: configure
-	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
+	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks skill_harness_core
 	@for b in $(BUILD)/tests/bench/bench_*; do echo "== $$b"; $$b; done
+	@echo "== python/bench/bench_overhead.py"; PYTHONPATH=$(BUILD)/python $(PYTHON) python/bench/bench_overhead.py
 
 # Without precompiled headers: besides the sanitizers, this tree checks that every file includes what it uses
 # (the PCH force-includes nlohmann/json, Eigen and Catch2 everywhere else).
