@@ -33,9 +33,15 @@ endforeach()
 add_custom_target(skill_harness_python ALL DEPENDS ${package_copies})
 add_dependencies(skill_harness_core skill_harness_python)
 
+# Relative to the install prefix (so `cmake --install --prefix P` honours P): where this interpreter looks under its
+# prefix; Debian's scheme (posix_local) reads PREFIX/lib/python3.X/dist-packages.
 if(NOT DEFINED SKILL_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', vars={'base': '${CMAKE_INSTALL_PREFIX}', 'platbase': '${CMAKE_INSTALL_PREFIX}'}))"
-                  OUTPUT_VARIABLE SKILL_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c [=[
+import sysconfig
+scheme = sysconfig.get_default_scheme()
+path = sysconfig.get_path("platlib", "posix_prefix" if scheme == "posix_local" else scheme, vars={"base": "@", "platbase": "@"})
+print((path.replace("site-packages", "dist-packages") if scheme == "posix_local" else path)[2:])
+]=] OUTPUT_VARIABLE SKILL_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 install(TARGETS skill_harness_core LIBRARY DESTINATION ${SKILL_PYTHON_INSTALL_DIR}/skill_harness)
 install(FILES ${package_sources} DESTINATION ${SKILL_PYTHON_INSTALL_DIR}/skill_harness)
@@ -49,7 +55,7 @@ if(SKILL_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_${name} PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SKILL_HARNESS_BIN=$<TARGET_FILE:harness>"
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SKILL_HARNESS_BIN=$<TARGET_FILE:harness>"
                          TIMEOUT 300)
   endforeach()
 endif()
