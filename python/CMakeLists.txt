@@ -1,5 +1,12 @@
 # The Python module skill_harness: the package's .py files and the pybind11 extension _core, assembled in
 # <build>/python/skill_harness (PYTHONPATH=<build>/python), and installed into Python's site-packages.
+# Not in the sanitizer tree: an ASan-instrumented extension loads into python3 only with the ASan runtime preloaded,
+# and the interpreter's own allocations would then drown the reports. The C++ side of the seam is tested there by
+# tests/tasks/external_policy_test.cpp.
+if(SKILL_SANITIZE)
+  return()
+endif()
+
 # The Debian interpreter by default: the NumPy, scikit-learn, PyTorch and pytest that scripts/install-deps installs
 # are its packages (another python3 first on PATH, a pyenv one say, would not find them).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
