@@ -48,4 +48,10 @@ if(NOT SKILL_CHECK_URDF)
 endif()
 # Plain library lists (absolute paths and -l names), not targets: skill_sim links them privately and the
 # installed package's static skill_sim carries them as link-only items without exporting a target.
-set(SKILL_ROBOT_LIBRARIES ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES} tinyxml2::tinyxml2)  # tinyxml2: <capsule>, which urdfdom lacks
+# Collision meshes of robot descriptions (STL, OBJ, DAE, ...): Assimp, as plain absolute paths too.
+pkg_check_modules(ASSIMP QUIET assimp)
+if(NOT ASSIMP_FOUND)
+  message(FATAL_ERROR "assimp not found: install libassimp-dev (scripts/install-deps)")
+endif()
+set(SKILL_ROBOT_LIBRARIES ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES} tinyxml2::tinyxml2  # tinyxml2: <capsule>, which urdfdom lacks
+    ${ASSIMP_LINK_LIBRARIES})

@@ -2,6 +2,7 @@
 // sensor and the contact forces as arrows.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
 import { channel } from './recording.js';
 
 const MATERIALS = {
@@ -21,6 +22,12 @@ function ringGeometry(b) {
   return g;
 }
 
+function hullGeometry(flat) {
+  const points = [];
+  for (let i = 0; i + 2 < flat.length; i += 3) points.push(new THREE.Vector3(flat[i], flat[i + 1], flat[i + 2]));
+  return new ConvexGeometry(points);
+}
+
 function bodyGeometry(b) {
   switch (b.shape) {
     case 'box': return new THREE.BoxGeometry(...b.size_m);
@@ -29,6 +36,8 @@ function bodyGeometry(b) {
     case 'capsule': return new THREE.CapsuleGeometry(b.diameter_m / 2, b.length_m, 8, 24).rotateX(Math.PI / 2);
     case 'sphere': return new THREE.SphereGeometry(b.diameter_m / 2, 32, 16);
     case 'ring': return ringGeometry(b);
+    // A collision mesh's convex piece: the recording header holds a few of its hull's vertices.
+    case 'hull': return hullGeometry(b.vertices_m);
     default: throw new Error('unknown shape ' + b.shape);
   }
 }

@@ -155,6 +155,12 @@ struct RobotSpec {
   std::string urdf;                   ///< resolved path
   std::string base_link;              ///< empty: the URDF's root link
   std::string flange_link;            ///< empty: the end of the chain (it must not branch)
+  /// The harness flange frame (tool along −z) in flange_link's frame, roll-pitch-yaw; [π, 0, 0] on a ROS
+  /// `tool0`, whose z points towards the tool.
+  Eigen::Vector3d flange_rpy_rad{0, 0, 0};
+  /// package:// URIs of the URDF's meshes: package name -> directory (resolved against the robot file),
+  /// looked up before $ROS_PACKAGE_PATH.
+  std::map<std::string, std::string> packages;
   Eigen::Vector3d base_position_m{0, 0, 0};
   double base_yaw_rad = 0;
   std::vector<double> home_joint_positions_rad;  ///< IK seed and null-space posture; empty: zeros

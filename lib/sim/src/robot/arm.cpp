@@ -1,6 +1,7 @@
 #include "arm.hpp"
 
 #include "../bullet_convert.hpp"
+#include "robot_spec.hpp"
 
 namespace sim::detail {
 namespace {
@@ -20,7 +21,7 @@ const MaterialSpec& robotMaterial(const WorldSpec& spec) {
 
 Arm::Arm(const WorldSpec& spec, const ContactLawSolver& laws, int material_index, ShapeStore& shapes)
     : chain_(spec.robot->chain ? *spec.robot->chain
-                               : loadUrdfChain(spec.robot->urdf, spec.robot->base_link, spec.robot->flange_link)),
+                               : loadUrdfChain(spec.robot->urdf, chainOptions(*spec.robot))),
       base_(basePose(*spec.robot)),
       robot_(*spec.robot),
       impedance_(spec.impedance),

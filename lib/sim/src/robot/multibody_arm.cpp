@@ -8,6 +8,7 @@
 
 #include "../bullet_convert.hpp"
 #include "common/input_error.hpp"
+#include "mesh_shape.hpp"
 
 namespace sim::detail {
 namespace {
@@ -38,6 +39,7 @@ btCollisionShape* makePrimitive(const CollisionPrimitive& c, double margin, Shap
     }
     case CollisionPrimitive::Kind::sphere: return shapes.make<btSphereShape>(c.radius_m);
     case CollisionPrimitive::Kind::capsule: return shapes.make<btCapsuleShapeZ>(c.radius_m, c.length_m);
+    case CollisionPrimitive::Kind::convex: return makeHullShape(c.hull_vertices_m, margin, shapes);
   }
   return nullptr;
 }

@@ -1,8 +1,10 @@
 #include "robot_spec.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 
+#include "common/path_probe.hpp"
 #include "urdf_chain.hpp"
 
 namespace sim::detail {
@@ -16,6 +18,18 @@ RobotSpec parseObject(const common::JsonReader& r) {
   if (!std::ifstream(s.urdf)) throw r.error("urdf", "cannot open '" + s.urdf + "'");
   s.base_link = r.string("base_link", s.base_link);
   s.flange_link = r.string("flange_link", s.flange_link);
+  s.flange_rpy_rad = r.vector("flange_rpy_rad", 3, s.flange_rpy_rad);
+  if (s.flange_rpy_rad.cwiseAbs().maxCoeff() > 10) throw r.error("flange_rpy_rad", "angles beyond ±10 rad are not a rotation anyone means");
+  if (r.has("packages")) {
+    const common::Json& packages = r.raw("packages");
+    if (!packages.is_object()) throw r.error("packages", "expected an object mapping package names to directories");
+    for (const auto& [name, dir] : packages.items()) {
+      if (!dir.is_string()) throw r.error("packages." + name, "expected a directory name (a string)");
+      const std::string path = common::resolveRelativeTo(r.file(), dir.get<std::string>());
+      if (!common::isDirectory(path)) throw r.error("packages." + name, "'" + path + "' is not a directory");
+      s.packages[name] = path;
+    }
+  }
   s.base_position_m = r.vector("base_position_m", 3, s.base_position_m);
   s.base_yaw_rad = r.inRange("base_yaw_rad", -10.0, 10.0, s.base_yaw_rad);
   if (r.has("home_joint_positions_rad")) s.home_joint_positions_rad = r.numbers("home_joint_positions_rad");
@@ -26,11 +40,22 @@ RobotSpec parseObject(const common::JsonReader& r) {
   s.singularity_damping_m = r.inRange("singularity_damping_m", 0.0, 1.0, s.singularity_damping_m);
   s.material = r.string("material", s.material);
   r.finish();
-  s.chain = std::make_shared<const UrdfChain>(loadUrdfChain(s.urdf, s.base_link, s.flange_link));
+  s.chain = std::make_shared<const UrdfChain>(loadUrdfChain(s.urdf, chainOptions(s)));
   return s;
 }
 
 }  // namespace
+
+UrdfChainOptions chainOptions(const RobotSpec& robot) {
+  UrdfChainOptions options;
+  options.base_link = robot.base_link;
+  options.flange_link = robot.flange_link;
+  options.flange_rpy_rad = robot.flange_rpy_rad;
+  options.packages.packages = robot.packages;
+  const char* ros = std::getenv("ROS_PACKAGE_PATH");
+  options.packages.ros_package_path = ros ? ros : "";
+  return options;
+}
 
 RobotSpec parseRobotSpec(const common::Json& value, const std::string& world_source) {
   if (value.is_string()) {

@@ -19,13 +19,21 @@ namespace {
   throw common::InputError({file, 0, 0, ""}, message);
 }
 
-// urdfdom reports through console_bridge (to stderr, several lines); keep its first error instead.
+// urdfdom reports through console_bridge (to stderr, several lines); keep its errors, on one line, instead
+// (the first says what, the next which element: "Could not parse collision element for Link [arm]").
 class FirstError : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || count_++ >= 3) return;
+    std::string line = text;
+    for (char& c : line)
+      if (c == '\n' || c == '\r') c = ' ';
+    first += (first.empty() ? "" : "; ") + line;
   }
   std::string first;
+
+ private:
+  int count_ = 0;
 };
 
 // urdfdom 3.0 has no <capsule>: read the file with tinyxml2, turn each capsule into a cylinder of the
@@ -68,6 +76,9 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& p
   }
   console_bridge::restorePreviousOutputHandler();
   if (!model) fail(path, "not a valid URDF: " + (!thrown.empty() ? thrown : !handler.first.empty() ? handler.first : "urdfdom rejected it"));
+  // urdfdom logs some errors and goes on without the element (a <mesh scale="1 nan 1"> drops the whole
+  // <collision>): a link that silently loses its collision is worse than the error.
+  if (!handler.first.empty()) fail(path, "not a valid URDF: " + handler.first);
   return model;
 }
 
@@ -107,7 +118,7 @@ void readInertial(const urdf::Link& link, ChainLink& out, const std::string& pat
 }
 
 void readCollisions(const urdf::Link& link, ChainLink& out, const std::string& path,
-                    const std::set<std::pair<std::string, int>>& capsules) {
+                    const std::set<std::pair<std::string, int>>& capsules, const PackagePaths& packages) {
   const std::string where = "<link name=\"" + link.name + "\">";
   int index = 0;
   for (const auto& collision : link.collision_array) {
@@ -136,8 +147,19 @@ void readCollisions(const urdf::Link& link, ChainLink& out, const std::string& p
         c.radius_m = static_cast<const urdf::Sphere*>(g)->radius;
         if (!(c.radius_m > 0)) fail(path, where + ": <sphere radius> must be > 0");
         break;
-      case urdf::Geometry::MESH:
-        fail(path, where + ": unsupported collision geometry <mesh> (use box, cylinder, sphere or capsule primitives)");
+      case urdf::Geometry::MESH: {
+        const auto* mesh = static_cast<const urdf::Mesh*>(g);
+        const std::string element = where + ": <mesh filename=\"" + mesh->filename + "\">";
+        const std::string file = resolveMeshUri(mesh->filename, path, packages, element);
+        const Eigen::Vector3d scale(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+        c.kind = CollisionPrimitive::Kind::convex;
+        for (HullVertices& hull : readMeshHulls(file, scale, path, element)) {
+          c.hull_vertices_m = std::move(hull);
+          out.collisions.push_back(c);
+        }
+        ++index;
+        continue;
+      }
     }
     out.collisions.push_back(c);
     ++index;
@@ -199,7 +221,24 @@ int UrdfChain::dof() const {
   return n;
 }
 
-UrdfChain loadUrdfChain(const std::string& path, const std::string& base_link, const std::string& flange_link) {
+namespace {
+
+// The flange link seen from `flange`: its joint ends in the new frame, and everything stated in the old
+// frame (axis, inertial, collisions) is restated in the new one.
+void reframe(ChainLink& link, const Eigen::Isometry3d& flange) {
+  const Eigen::Isometry3d to_new = flange.inverse();
+  link.joint_origin = link.joint_origin * flange;
+  link.axis = to_new.linear() * link.axis;
+  link.com_m = to_new * link.com_m;
+  link.inertia_kg_m2 = to_new.linear() * link.inertia_kg_m2 * to_new.linear().transpose();
+  for (auto& c : link.collisions) c.origin = to_new * c.origin;
+}
+
+}  // namespace
+
+UrdfChain loadUrdfChain(const std::string& path, const UrdfChainOptions& options) {
+  const std::string& base_link = options.base_link;
+  const std::string& flange_link = options.flange_link;
   std::set<std::pair<std::string, int>> capsules;
   const std::string xml = capsulesAsCylinders(path, capsules);
   const urdf::ModelInterfaceSharedPtr model = parse(xml, path);
@@ -228,7 +267,7 @@ UrdfChain loadUrdfChain(const std::string& path, const std::string& base_link, c
   chain.robot_name = model->getName();
   chain.base.name = base->name;
   readInertial(*base, chain.base, path);
-  readCollisions(*base, chain.base, path, capsules);
+  readCollisions(*base, chain.base, path, capsules, options.packages);
   std::set<std::string> on_chain{base->name};
   for (const auto& l : path_links) on_chain.insert(l->name);
   for (auto it = path_links.rbegin(); it != path_links.rend(); ++it) {
@@ -238,13 +277,21 @@ UrdfChain loadUrdfChain(const std::string& path, const std::string& base_link, c
     readJoint(*link.parent_joint, out, path);
     if (link.parent_joint->mimic) fail(path, "<joint name=\"" + out.joint_name + "\">: <mimic> is not supported");
     readInertial(link, out, path);
-    readCollisions(link, out, path, capsules);
+    readCollisions(link, out, path, capsules, options.packages);
     chain.links.push_back(std::move(out));
   }
   for (const auto& l : path_links)
     for (const auto& child : l->getParent()->child_links)
       if (!on_chain.count(child->name)) checkOffChain(*child, path);
   for (const auto& child : tip->child_links) checkOffChain(*child, path);
+  if (!options.flange_rpy_rad.isZero()) {
+    const Eigen::Vector3d& rpy = options.flange_rpy_rad;
+    Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
+    flange.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    reframe(chain.links.back(), flange);
+  }
   if (chain.dof() == 0) fail(path, "the chain from '" + base->name + "' to '" + tip->name + "' has no moving joint");
   return chain;
 }

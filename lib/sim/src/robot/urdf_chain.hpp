@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/mesh.hpp"
 #include "sim/shape_primitive.hpp"
 
 namespace sim::detail {
@@ -43,12 +44,29 @@ struct UrdfChain {
   int dof() const;
 };
 
-/// Reads `path` with urdfdom and extracts the chain base_link -> flange_link (empty names: the URDF's
-/// root, and the end of its only branch). Throws common::InputError naming the file and the element:
-/// unparsable XML or URDF (urdfdom's own message), a mesh collision (unsupported), a floating or
-/// planar joint, a moving link without <inertial>, a non-positive mass or an inertia that is not
-/// physical, a missing link, a link off the chain that branches from it.
-UrdfChain loadUrdfChain(const std::string& path, const std::string& base_link = "",
-                        const std::string& flange_link = "");
+/// Which chain of a URDF to read, and where its meshes are.
+struct UrdfChainOptions {
+  std::string base_link;    ///< empty: the URDF's root
+  std::string flange_link;  ///< empty: the end of the root's only branch
+  /// The harness's flange frame (tool along −z) in the flange link's frame, as roll-pitch-yaw; the flange
+  /// link is re-framed by it (a ROS `tool0` has z towards the tool: [π, 0, 0]).
+  Eigen::Vector3d flange_rpy_rad = Eigen::Vector3d::Zero();
+  PackagePaths packages;    ///< for package:// mesh URIs
+};
+
+/// Reads `path` with urdfdom and extracts the chain base_link -> flange_link. Collision meshes (STL, OBJ,
+/// DAE...) become convex pieces, one per sub-mesh (sim/mesh.hpp); inertials are the URDF's as given.
+/// Throws common::InputError naming the file and the element: unparsable XML or URDF (urdfdom's own
+/// message), a mesh that cannot be found or read or has no volume, a floating or planar joint, a moving
+/// link without <inertial>, a non-positive mass or an inertia that is not physical, a missing link, a
+/// link off the chain that branches from it.
+UrdfChain loadUrdfChain(const std::string& path, const UrdfChainOptions& options);
+inline UrdfChain loadUrdfChain(const std::string& path, const std::string& base_link = "",
+                               const std::string& flange_link = "") {
+  UrdfChainOptions options;
+  options.base_link = base_link;
+  options.flange_link = flange_link;
+  return loadUrdfChain(path, options);
+}
 
 }  // namespace sim::detail

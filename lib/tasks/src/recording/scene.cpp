@@ -1,6 +1,9 @@
 #include "tasks/recording/scene.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
+
+#include "sim/mesh.hpp"
 
 namespace tasks {
 namespace {
@@ -27,6 +30,15 @@ common::Json primitive(const sim::ShapePrimitive& p) {
     case sim::ShapePrimitive::Kind::capsule:
       j = {{"shape", "capsule"}, {"diameter_m", 2 * p.radius_m}, {"length_m", p.length_m}};
       break;
+    case sim::ShapePrimitive::Kind::convex: {
+      // The viewer draws the hull of these points: at most 48 of them, to 0.1 mm, however fine the
+      // collision mesh, so a mesh arm adds a few kB to the header and nothing to the frames.
+      common::Json v = common::Json::array();
+      for (const Eigen::Vector3d& x : sim::decimateHull(p.hull_vertices_m, 48))
+        for (int k = 0; k < 3; ++k) v.push_back(std::round(x[k] * 1e4) / 1e4);
+      j = {{"shape", "hull"}, {"vertices_m", v}};
+      break;
+    }
   }
   j["origin"] = pose(p.origin);
   return j;
