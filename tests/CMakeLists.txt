@@ -99,6 +99,11 @@ add_test(NAME "viewer: the URDF arm's links drawn at their recorded poses in hea
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_arm arm)
 set_tests_properties("viewer: the URDF arm's links drawn at their recorded poses in headless Chromium"
   PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
+add_test(NAME "viewer: the mesh arm's hulls drawn at their recorded poses in headless Chromium"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer_mesh_arm mesh_arm)
+set_tests_properties("viewer: the mesh arm's hulls drawn at their recorded poses in headless Chromium"
+  PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
 add_test(NAME "viewer: a recorded wiping run (parts, pad, tree) in headless Chromium"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_wiping wiping)

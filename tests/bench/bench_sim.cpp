@@ -32,16 +32,21 @@ void BM_PegPressed(benchmark::State& state) {
   stepRate(state, world);
 }
 
-// The same press with the peg on the UR5e-class arm (worlds/robots/cobot6.json): the arm's cost next to
-// the free flange's BM_PegPressed in the same run.
-void BM_ArmPegPressed(benchmark::State& state) {
+void armPegPressed(benchmark::State& state, const std::string& robot) {
   const char* variant = std::getenv("SKILL_BENCH_WORLD");
   sim::World world(sim::loadWorldSpec(variant ? variant : std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json",
-                                      {"robot=robots/cobot6.json"}),
+                                      {"robot=" + robot}),
                    1);
   bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
   stepRate(state, world);
 }
+
+// The same press with the peg on the UR5e-class arm (worlds/robots/cobot6.json): the arm's cost next to
+// the free flange's BM_PegPressed in the same run.
+void BM_ArmPegPressed(benchmark::State& state) { armPegPressed(state, "robots/cobot6.json"); }
+
+// The same on the mesh arm (worlds/robots/ur5_mesh.json): links as convex hulls of 48 vertices.
+void BM_MeshArmPegPressed(benchmark::State& state) { armPegPressed(state, "robots/ur5_mesh.json"); }
 
 // Free motion 3 mm above the ring top (transfer between attempts): no tool contact.
 void BM_PegAboveRing(benchmark::State& state) {
@@ -104,6 +109,7 @@ void BM_ProbeAttempt(benchmark::State& state) {
 
 BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MeshArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmWorldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -160,7 +160,9 @@ TEST_CASE("validate knows every file kind the project ships") {
   for (const char* dir : {"worlds", "experiments"})
     for (const auto& e : robustness::fs::recursive_directory_iterator(robustness::shipped(dir))) {
       const std::string ext = e.path().extension().string();
-      if (e.is_regular_file() && (ext == ".json" || ext == ".xml" || ext == ".csv")) files.push_back(e.path().string());
+      // A ROS package's manifest (worlds/robots/*_description/package.xml) is the package's, not a harness file.
+      if (e.is_regular_file() && (ext == ".json" || ext == ".xml" || ext == ".csv") && e.path().filename() != "package.xml")
+        files.push_back(e.path().string());
     }
   REQUIRE(files.size() > 10);
   for (const auto& f : files) {

@@ -138,6 +138,11 @@ try {
     const drawn = links.every((b) => counts[b.name] === b.parts.length);
     check(drawn && links.some((b) => b.parts.length > 0),
       `each of the arm's ${links.length} links is drawn by one mesh per collision primitive (${links.map((b) => counts[b.name]).join(' ')})`);
+    const hulls = links.flatMap((b) => b.parts.filter((p) => p.shape === 'hull'));
+    if (hulls.length) {
+      const sizes = hulls.map((p) => p.vertices_m.length / 3);
+      check(sizes.every((v) => v >= 4 && v <= 48), `the header holds each of the ${hulls.length} mesh hulls as 4 to 48 vertices (${sizes.join(' ')})`);
+    }
   }
   for (const b of rec.header.bodies.filter((b) => b.pose)) {
     const e = poseError(await evaluate(`window.viewer.bodyPose(${JSON.stringify(b.name)})`), b.pose);

@@ -3,7 +3,7 @@
 # that page in Debian's headless Chromium. MODE "flange" (default): 2 seeds x 10 insertions, every trial
 # recorded; "arm": the same experiment on the URDF arm worlds/robots/cobot6.json, 1 seed x 2 insertions;
 # "wiping": the nominal wiping experiment, seed 1, cut at 12 s (the approach and two strokes; one run, one
-# recorded trial).
+# recorded trial); "mesh_arm": as "arm" on worlds/robots/ur5_mesh.json, whose links are convex hulls of meshes.
 # Exit 77 (ctest: skipped, not passed) when there is no browser or no node.
 # Usage: run_browser_test.sh HARNESS SOURCE_DIR WORK_DIR [MODE]
 set -euo pipefail
@@ -22,8 +22,10 @@ case $mode in
   flange) run=(--seeds 1..2 --jobs 2 --set trials.insertions=10 --set 'table.checkpoints=[0,5]' --set table.window=5) ;;
   arm) run=(--set world.robot=robots/cobot6.json --seeds 1..1 --set trials.insertions=2 --set 'table.checkpoints=[0,1]'
             --set table.window=1) ;;
+  mesh_arm) run=(--set world.robot=robots/ur5_mesh.json --seeds 1..1 --set trials.insertions=2 --set 'table.checkpoints=[0,1]'
+                 --set table.window=1) ;;
   wiping) experiment=$source/experiments/wiping/nominal.json run=(--seeds 1..1 --set max_sim_time_s=12) ;;
-  *) echo "run_browser_test.sh: unknown mode '$mode' (flange, arm, wiping)" >&2; exit 2 ;;
+  *) echo "run_browser_test.sh: unknown mode '$mode' (flange, arm, mesh_arm, wiping)" >&2; exit 2 ;;
 esac
 rm -rf "$work"
 mkdir -p "$work"
