@@ -83,6 +83,16 @@ void BM_ArmWorldBuild(benchmark::State& state) {
   }
 }
 
+// The same on the mesh arm: each World shrinks the chain's hulls (nine of 48 vertices) by the margin.
+void BM_MeshArmWorldBuild(benchmark::State& state) {
+  const sim::WorldSpec spec =
+      sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json", {"robot=robots/ur5_mesh.json"});
+  for (auto _ : state) {
+    sim::World world(spec, 1);
+    benchmark::DoNotOptimize(world.time_s());
+  }
+}
+
 // One decision as the task makes it, world built each time: descent from 3 mm above, guard, 6 N
 // press, 0.1 s settle. Arg: offset (µm).
 void BM_TaskAttempt(benchmark::State& state) {
@@ -113,5 +123,6 @@ BENCHMARK(BM_MeshArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmWorldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshArmWorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TaskAttempt)->Arg(3000)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProbeAttempt)->Unit(benchmark::kMillisecond);

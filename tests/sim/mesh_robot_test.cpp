@@ -196,7 +196,7 @@ TEST_CASE("hull mass properties move with the mesh: rotation, translation and th
   }
 }
 
-TEST_CASE("each object of a mesh file is its own convex piece; a DAE's unit is kept", "[sim][robot][mesh]") {
+TEST_CASE("each object of a mesh file is its own convex piece; a DAE is read as ROS tools read it", "[sim][robot][mesh]") {
   // An L: two boxes side by side. One hull would fill the corner; two pieces keep the L's volume.
   std::vector<Triangle> right = cube(0.1);
   for (auto& t : right)
@@ -204,10 +204,14 @@ TEST_CASE("each object of a mesh file is its own convex piece; a DAE's unit is k
   const auto hulls = sim::readMeshHulls(writeObj("two.obj", {cube(0.1), right}), Eigen::Vector3d::Ones(), "r.urdf", "<mesh>");
   REQUIRE(hulls.size() == 2);
   CHECK(sim::hullMassProperties(hulls[0]).volume_m3 + sim::hullMassProperties(hulls[1]).volume_m3 == Approx(2e-3));
-  // The same cube in millimetres, the file saying so: 0.1 m again.
-  std::vector<Triangle> mm = cube(100);
-  const auto in_mm = sim::hullMassProperties(onlyHull(writeDae("cube_mm.dae", mm, "0.001")));
-  CHECK(in_mm.volume_m3 == Approx(1e-3).epsilon(1e-6));
+  // A DAE's <unit> and <up_axis> live in Assimp's root transform, which RViz and MoveIt drop for .dae:
+  // a cube 0.2 m along x stays there, in the file's numbers, whatever the file says its unit and up are.
+  std::vector<Triangle> shifted = cube(0.1);
+  for (auto& t : shifted)
+    for (auto& p : t) p.x() += 0.2;
+  const auto as_ros = sim::hullMassProperties(onlyHull(writeDae("cube_mm.dae", shifted, "0.001")));
+  CHECK(as_ros.volume_m3 == Approx(1e-3).epsilon(1e-6));
+  CHECK((as_ros.centroid_m - Eigen::Vector3d(0.2, 0, 0)).norm() < 1e-7);  // Assimp reads floats
   // decimateHull keeps the hull's extremes: a cylinder's 128 vertices to 32 lose little volume.
   const sim::HullVertices fine = onlyHull(writeStl("fine.stl", cylinder(0.05, 0.1, 64)));
   REQUIRE(fine.size() == 128);

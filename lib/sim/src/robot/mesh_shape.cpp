@@ -5,7 +5,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <cstdlib>
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "common/input_error.hpp"
@@ -41,9 +42,9 @@ HullVertices hullOf(const HullVertices& points) {
   return out;
 }
 
-void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
+// `transform`: the node's frame in the file's (the product of its ancestors' transforms and its own).
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& transform, const Eigen::Vector3d& scale,
              std::vector<HullVertices>& pieces) {
-  const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     if (mesh.mNumFaces == 0 || mesh.mNumVertices == 0) continue;
@@ -55,7 +56,8 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     }
     pieces.push_back(std::move(points));
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, pieces);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    collect(scene, *node.mChildren[c], transform * node.mChildren[c]->mTransformation, scale, pieces);
 }
 
 std::string packageDirectory(const std::string& name, const std::string& uri, const std::string& urdf_path,
@@ -104,14 +106,17 @@ std::vector<HullVertices> readMeshHulls(const std::string& mesh_path, const Eige
     fail(urdf_path, element + ": cannot open the mesh file '" + mesh_path + "'" +
                         (probe.reason.empty() ? std::string() : " (" + probe.reason + ")"));
   Assimp::Importer importer;
-  // A URDF mesh is drawn in its link frame as it is (RViz and Gazebo do not turn a COLLADA file's Y-up
-  // into Z-up), so the file's <up_axis> is ignored; its <unit> is kept.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(mesh_path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode)
     fail(urdf_path, element + ": cannot read the mesh file '" + mesh_path + "': " + importer.GetErrorString());
+  // Assimp puts a COLLADA file's <up_axis> (turned to Y up) and <unit> into the root node's transform.
+  // RViz and MoveIt (geometric_shapes) drop that transform for .dae files, so a description's DAE meshes
+  // are where its users see and collision-check them only if it is dropped here too.
+  std::string extension = mesh_path.substr(std::min(mesh_path.size(), mesh_path.find_last_of('.') + 1));
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool collada = extension == "dae" || extension == "zae";
   std::vector<HullVertices> pieces;
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, pieces);
+  collect(*scene, *scene->mRootNode, collada ? aiMatrix4x4() : scene->mRootNode->mTransformation, scale, pieces);
   if (pieces.empty()) fail(urdf_path, element + ": the mesh file '" + mesh_path + "' holds no triangle");
   std::vector<HullVertices> hulls;
   for (const HullVertices& points : pieces) {

@@ -19,7 +19,7 @@ RobotSpec parseObject(const common::JsonReader& r) {
   s.base_link = r.string("base_link", s.base_link);
   s.flange_link = r.string("flange_link", s.flange_link);
   s.flange_rpy_rad = r.vector("flange_rpy_rad", 3, s.flange_rpy_rad);
-  if (s.flange_rpy_rad.cwiseAbs().maxCoeff() > 10) throw r.error("flange_rpy_rad", "angles beyond ±10 rad are not a rotation anyone means");
+  if (s.flange_rpy_rad.cwiseAbs().maxCoeff() > 10) throw r.error("flange_rpy_rad", "each angle must lie within ±10 rad");
   if (r.has("packages")) {
     const common::Json& packages = r.raw("packages");
     if (!packages.is_object()) throw r.error("packages", "expected an object mapping package names to directories");

@@ -21,7 +21,7 @@ namespace {
 
 // urdfdom reports through console_bridge (to stderr, several lines); keep its errors, on one line, instead
 // (the first says what, the next which element: "Could not parse collision element for Link [arm]").
-class FirstError : public console_bridge::OutputHandler {
+class UrdfErrors : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || count_++ >= 3) return;
@@ -65,7 +65,7 @@ std::string capsulesAsCylinders(const std::string& path, std::set<std::pair<std:
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& path) {
   static std::mutex mutex;  // console_bridge's handler is process-global
   std::lock_guard<std::mutex> lock(mutex);
-  FirstError handler;
+  UrdfErrors handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr model;
   std::string thrown;
