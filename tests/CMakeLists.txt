@@ -53,13 +53,18 @@ skill_add_test_dir(sim LIBS skill::sim)
 skill_add_test_dir(tasks LIBS skill::tasks)
 skill_add_test_dir(harness LIBS harness_cli)
 # Every robot description passes urdfdom's own checker (check_urdf, liburdfdom-tools).
-file(GLOB robot_urdfs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/robots/*.urdf)
+file(GLOB robot_urdfs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/robots/*.urdf
+     ${PROJECT_SOURCE_DIR}/worlds/robots/*/urdf/*.urdf)
 foreach(urdf IN LISTS robot_urdfs)
   get_filename_component(robot ${urdf} NAME_WE)
   add_test(NAME "robots: check_urdf ${robot}" COMMAND ${SKILL_CHECK_URDF} ${urdf})
   set_tests_properties("robots: check_urdf ${robot}" PROPERTIES LABELS robots FAIL_REGULAR_EXPRESSION "[Ee]rror"
                        PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
 endforeach()
+# The committed robot-description package is its generator's output, byte for byte.
+add_test(NAME "robots: ur5_mesh_description is what scripts/make-mesh-arm writes"
+  COMMAND bash -c "command -v python3 >/dev/null || exit 77; out=$(mktemp -d) && python3 '${PROJECT_SOURCE_DIR}/scripts/make-mesh-arm' \"$out\" >/dev/null && diff -r \"$out\" '${PROJECT_SOURCE_DIR}/worlds/robots/ur5_mesh_description'; rc=$?; rm -rf \"$out\"; exit $rc")
+set_tests_properties("robots: ur5_mesh_description is what scripts/make-mesh-arm writes" PROPERTIES LABELS robots SKIP_RETURN_CODE 77)
 if(TARGET test_harness)
   add_dependencies(test_harness harness)
 endif()
