@@ -68,13 +68,18 @@ skill_add_test_dir(sim LIBS skill::sim)
 skill_add_test_dir(tasks LIBS skill::tasks)
 skill_add_test_dir(harness LIBS harness_cli)
 # Every robot description passes urdfdom's own checker (check_urdf, liburdfdom-tools).
-file(GLOB robot_urdfs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/robots/*.urdf)
+file(GLOB robot_urdfs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/robots/*.urdf
+     ${PROJECT_SOURCE_DIR}/worlds/robots/*/urdf/*.urdf)
 foreach(urdf IN LISTS robot_urdfs)
   get_filename_component(robot ${urdf} NAME_WE)
   add_test(NAME "robots: check_urdf ${robot}" COMMAND ${SKILL_CHECK_URDF} ${urdf})
   set_tests_properties("robots: check_urdf ${robot}" PROPERTIES LABELS robots FAIL_REGULAR_EXPRESSION "[Ee]rror"
                        PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
 endforeach()
+# The committed robot-description package is its generator's output, byte for byte.
+add_test(NAME "robots: ur5_mesh_description is what scripts/make-mesh-arm writes"
+  COMMAND bash -c "command -v python3 >/dev/null || exit 77; out=$(mktemp -d) && python3 '${PROJECT_SOURCE_DIR}/scripts/make-mesh-arm' \"$out\" >/dev/null && diff -r \"$out\" '${PROJECT_SOURCE_DIR}/worlds/robots/ur5_mesh_description'; rc=$?; rm -rf \"$out\"; exit $rc")
+set_tests_properties("robots: ur5_mesh_description is what scripts/make-mesh-arm writes" PROPERTIES LABELS robots SKIP_RETURN_CODE 77)
 if(TARGET test_harness)
   add_dependencies(test_harness harness)
 endif()
@@ -113,6 +118,11 @@ add_test(NAME "viewer: the URDF arm's links drawn at their recorded poses in hea
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_arm arm)
 set_tests_properties("viewer: the URDF arm's links drawn at their recorded poses in headless Chromium"
+  PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
+add_test(NAME "viewer: the mesh arm's hulls drawn at their recorded poses in headless Chromium"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer_mesh_arm mesh_arm)
+set_tests_properties("viewer: the mesh arm's hulls drawn at their recorded poses in headless Chromium"
   PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
 add_test(NAME "viewer: a recorded wiping run (parts, pad, tree) in headless Chromium"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_browser_test.sh $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR}
