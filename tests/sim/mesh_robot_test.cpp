@@ -19,7 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
+using sim_test::kPi;
 using Triangle = std::array<Eigen::Vector3d, 3>;
 
 fs::path scratch() {

@@ -8,6 +8,7 @@
 #include "tasks/peg_ring/bls_policy.hpp"
 #include "tasks/peg_ring/external_policy.hpp"
 #include "tasks/peg_ring/run.hpp"
+#include "support/paths.hpp"
 
 using namespace tasks::peg_ring;
 
@@ -53,7 +54,7 @@ std::vector<TrialRecord> runWith(const std::string& type, Counts* counts = nullp
     setCorrectionModelFactory([counts, throw_at](const PolicySpec& spec, std::uint64_t seed) {
       return std::make_unique<BlsModel>(spec, seed, *counts, throw_at);
     });
-  const PegRingSpec spec = loadPegRingSpec(std::string(SKILL_SOURCE_DIR) + "/experiments/peg_ring.json",
+  const PegRingSpec spec = loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring.json",
                                            {"trials.insertions=4", "table.checkpoints=[0]", "table.window=4",
                                             "trials.max_attempts=6", "policy.type=" + type});
   std::vector<TrialRecord> trials;
