@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
+#include "../sim/arm_landing.hpp"
 #include "peg_press.hpp"
 #include "sim/probe.hpp"
 #include "sim/world.hpp"
@@ -100,8 +103,49 @@ void BM_ProbeAttempt(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+// Issue 28's landing measurement, not a speed figure: the task's 6 N press landing 2 mm off the free ring's
+// centre (tests/sim/arm_landing.hpp). Arg 0: the free flange, 1: cobot6 with the operational-space law,
+// 2: cobot6 with the Jacobian-transpose law; second arg: the descent speed (mm/s; 80 is the task's). The counters are the physics: the lateral force peak, how far the
+// ring moved, the translational inertia the contact meets (kg, diagonal of the flange's Cartesian inertia),
+// the coupling of a vertical push at the rim into sideways motion, and the controller's rate and latency.
+void BM_LandingFigures(benchmark::State& state) {
+  const std::vector<std::string> ideal = {"sensor.force_noise_std_n=0", "sensor.torque_noise_std_nm=0",
+                                           "sensor.bias_walk_force_n_per_sqrt_s=0", "sensor.bias_walk_torque_nm_per_sqrt_s=0"};
+  const sim::WorldSpec spec = state.range(0) == 0
+                                  ? sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json", ideal)
+                                  : sim_test::armWorldSpec("peg_ring.json", "cobot6", state.range(0) == 1, ideal);
+  sim_test::LandingFigures f;
+  const double speed = 1e-3 * static_cast<double>(state.range(1));
+  for (auto _ : state) f = sim_test::landingFigures(spec, 0.002, 6.0, speed);
+  state.counters["lateral_peak_n"] = f.lateral_peak_n;
+  state.counters["normal_peak_n"] = f.normal_peak_n;
+  state.counters["ring_shift_mm"] = 1e3 * f.ring_shift_m;
+  state.counters["tip_slide_mm"] = 1e3 * f.lateral_travel_m;
+  state.counters["mass_xx_kg"] = f.inertia(0, 0);
+  state.counters["mass_yy_kg"] = f.inertia(1, 1);
+  state.counters["mass_zz_kg"] = f.inertia(2, 2);
+  state.counters["mass_xz_kg"] = f.inertia(0, 2);
+  state.counters["coupling"] = f.coupling;
+  state.counters["rate_hz"] = spec.robot ? spec.robot->controller_rate_hz : 1.0 / spec.dt_s;
+  state.counters["latency_steps"] = spec.robot ? spec.robot->latency_steps : 0;
+}
+
+// The 7-DoF arm pressing its wiper pad 10 N onto the table (worlds/tabletop.json, the wiping world): its cost in
+// contact.
+void BM_Arm7PadPressed(benchmark::State& state) {
+  sim::World world(sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json", {"robot=robots/arm7.json"}), 1);
+  Eigen::Isometry3d target = world.flangePose();
+  target.translation().z() = world.spec().table.top_z_m - world.flangeToToolTip().translation().z() -
+                             10.0 / world.spec().impedance.stiffness_n_per_m.z();
+  world.commandFlangePose(target);
+  for (int i = 0; i < 1000; ++i) world.step();
+  stepRate(state, world);
+}
+
 }  // namespace
 
+BENCHMARK(BM_LandingFigures)->ArgsProduct({{0, 1, 2}, {80, 20, 10}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Arm7PadPressed)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);

@@ -7,6 +7,7 @@
 
 #include "common/random.hpp"
 
+#include "arm_landing.hpp"
 #include "sim_test_support.hpp"
 
 namespace {
@@ -135,11 +136,14 @@ TEST_CASE("arm gravity compensation holds the start pose within 0.1 mm for 5 s",
 }
 
 TEST_CASE("a static push deflects the arm's flange by F/K within 5 percent in three poses", "[sim][robot]") {
+  // A push on the flange link passes no sensor: the Jacobian-transpose law meets it with K, the
+  // operational-space law with Λ Λ_d⁻¹ K (it shapes only what the wrist sensor reads; arm_physics_test
+  // holds it to K for contacts at the tool).
   const Eigen::Vector3d stiffness(5000, 5000, 5000);
   const Eigen::Isometry3d poses[3] = {at(0.45, 0.15, 0.25), at(0.6, -0.1, 0.2), at(0.5, 0.0, 0.32)};
   const Eigen::Vector3d pushes[3] = {{20, 0, 0}, {0, -25, 0}, {0, 0, 30}};
   for (int k = 0; k < 3; ++k) {
-    sim::World world(armWorld(), 1);
+    sim::World world(sim_test::armWorldSpec("peg_ring.json", "cobot6", false, sim_test::idealSensor({})), 1);
     world.resetFlange(poses[k]);
     sim_test::run(world, 0.3);
     const Eigen::Vector3d rest = world.flangePose().translation();
@@ -157,7 +161,9 @@ TEST_CASE("a static push deflects the arm's flange by F/K within 5 percent in th
 }
 
 TEST_CASE("a command through the arm's singularities neither blows up nor speeds off", "[sim][robot]") {
-  sim::World world(armWorld(), 1);
+  // The Jacobian-transpose law; the operational-space law is not yet safe through the wrist singularity
+  // (lib/sim/README.md).
+  sim::World world(sim_test::armWorldSpec("peg_ring.json", "cobot6", false, sim_test::idealSensor({})), 1);
   // A set point moving at 0.2 m/s to far beyond reach: the arm stretches into the elbow singularity
   // and stays there.
   const Eigen::Vector3d from = world.flangePose().translation(), to(1.4, 0.0, 0.3);
@@ -285,6 +291,7 @@ TEST_CASE("a set-point step reaches the arm's joints latency_steps later", "[sim
     robot["urdf"] = sim_test::worldPath("robots/cobot6.urdf");
     robot["latency_steps"] = latency;
     robot["controller_rate_hz"] = rate_hz;
+    robot["inertia_shaping"] = false;  // the operational-space law needs a prompt 1 kHz loop (arm_controller.hpp)
     doc["robot"] = robot;
     sim::World world(sim::parseWorldSpec(doc, sim_test::worldPath("peg_ring.json")), 1);
     sim_test::run(world, 0.205);  // mid-period of a 100 Hz controller (its updates at 0.200 and 0.210 s)

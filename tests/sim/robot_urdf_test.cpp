@@ -59,7 +59,10 @@ std::string fixedUrdf(const std::string& text) {
 
 sim::WorldSpec sliderWorld(const std::string& urdf_path) {
   common::Json doc = sim_test::worldJson("peg_ring.json");
-  doc["robot"] = {{"urdf", urdf_path}, {"flange_link", "flange"}, {"controller_rate_hz", 500}, {"latency_steps", 2}};
+  // A 500 Hz controller two steps late: the Jacobian-transpose law (the operational-space law's light apparent
+  // mass needs a prompt 1 kHz loop, arm_controller.hpp).
+  doc["robot"] = {{"urdf", urdf_path}, {"flange_link", "flange"}, {"controller_rate_hz", 500}, {"latency_steps", 2},
+                  {"inertia_shaping", false}};
   doc["flange"]["start_position_m"] = {0.5, 0.0, 0.30};
   return sim::parseWorldSpec(doc, sim_test::worldPath("peg_ring.json"));
 }

@@ -60,7 +60,20 @@ void World::Impl::applyArmControl() {
                        external.head<3>() += f;
                        external.tail<3>() += t;
                      });
-  arm->control(target, feedforward, external);
+  // What the wrist sensor read last, back in world axes and without the tool's weight: the contact wrench
+  // the operational-space law feeds back (a controller knows its payload, so it tares even when the
+  // sensor's own output does not).
+  const Wrench reading = sensor.reading();
+  const Eigen::Matrix3d r = pose.linear();
+  Wrench sensed;
+  sensed.head<3>() = r * reading.head<3>();
+  sensed.tail<3>() = r * reading.tail<3>();
+  if (!spec.sensor.tare) {
+    const Eigen::Vector3d weight = spec.tool.mass_kg * spec.gravity_m_per_s2;
+    sensed.head<3>() -= weight;
+    sensed.tail<3>() -= (toEigen(tool->getCenterOfMassPosition()) - pose.translation()).cross(weight);
+  }
+  arm->control(target, feedforward, external, sensed);
 }
 
 void World::Impl::applyControl() {
@@ -199,6 +212,18 @@ Eigen::Isometry3d World::flangeToToolTip() const { return impl_->flange_to_tip; 
 
 Eigen::Isometry3d World::toolTipPose() const {
   return toEigen(impl_->tool->getWorldTransform() * impl_->flange_frame_in_tool) * impl_->flange_to_tip;
+}
+
+Eigen::Matrix<double, 6, 6> World::flangeCartesianInertia() const {
+  const Impl& s = *impl_;
+  if (s.arm) return s.arm->cartesianInertia();
+  const Eigen::Vector3d r_tool = toEigen(s.tool->getCenterOfMassPosition()) - toEigen(s.flange->getCenterOfMassPosition());
+  const double m_t = s.spec.tool.mass_kg;
+  Eigen::Matrix<double, 6, 6> out = Eigen::Matrix<double, 6, 6>::Zero();
+  out.topLeftCorner<3, 3>() = (s.spec.flange.mass_kg + m_t) * Eigen::Matrix3d::Identity();
+  out.bottomRightCorner<3, 3>() = worldInertia(*s.flange) + worldInertia(*s.tool) +
+                                  m_t * (r_tool.squaredNorm() * Eigen::Matrix3d::Identity() - r_tool * r_tool.transpose());
+  return out;
 }
 
 Eigen::Matrix<double, 6, 1> World::flangeTwist() const {

@@ -84,6 +84,10 @@ class World {
   Eigen::Isometry3d flangePose() const;
   Eigen::Isometry3d toolTipPose() const;  ///< peg tip or wiper centre
   Eigen::Matrix<double, 6, 1> flangeTwist() const;  ///< linear (m/s) then angular (rad/s), world frame
+  /// The inertia a contact meets at the flange, world axes, force then torque rows: on an arm its Cartesian
+  /// inertia (J M⁻¹ Jᵀ)⁻¹ at the flange origin, tool included (what the controller shapes, not what it
+  /// achieves); on the free flange the rigid mass and inertia of flange and tool (about the flange's COM).
+  Eigen::Matrix<double, 6, 6> flangeCartesianInertia() const;
 
   /// The F/T sensor's latest sample: sensor frame, tared, with the configured noise/bias/filter.
   Wrench sensorWrench() const;

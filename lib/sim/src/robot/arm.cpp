@@ -16,6 +16,23 @@ const MaterialSpec& robotMaterial(const WorldSpec& spec) {
   return spec.materials.at(spec.robot->material.empty() ? spec.tool.material : spec.robot->material);
 }
 
+// The free flange of the same world with the tool on it, about the flange origin in flange axes: the flange
+// box above the mount face, the tool below it (world_build.cpp builds the free flange so).
+DesiredInertia freeFlangeInertia(const FlangeSpec& flange, const Payload& tool) {
+  const Eigen::Vector3d size = flange.size_m;
+  const double m = flange.mass_kg;
+  Eigen::Matrix3d box = Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(), size.x() * size.x() + size.z() * size.z(),
+                                        size.x() * size.x() + size.y() * size.y()).asDiagonal();
+  box *= m / 12.0;
+  auto shifted = [](double mass, const Eigen::Matrix3d& about_com, const Eigen::Vector3d& r) {
+    return Eigen::Matrix3d(about_com + mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+  };
+  DesiredInertia out;
+  out.mass_kg = m + tool.mass_kg;
+  out.inertia_kg_m2 = shifted(m, box, Eigen::Vector3d(0, 0, 0.5 * size.z())) + shifted(tool.mass_kg, tool.inertia_kg_m2, tool.com_m);
+  return out;
+}
+
 }  // namespace
 
 Arm::Arm(const WorldSpec& spec, const ContactLawSolver& laws, int material_index, ShapeStore& shapes)
@@ -26,6 +43,7 @@ Arm::Arm(const WorldSpec& spec, const ContactLawSolver& laws, int material_index
       impedance_(spec.impedance),
       gravity_(spec.gravity_m_per_s2),
       dt_s_(spec.dt_s),
+      flange_(spec.flange),
       laws_(laws),
       multibody_(chain_, base_, material_index, robotMaterial(spec), spec.contact.margin_m, spec.dt_s, shapes),
       q_(Eigen::VectorXd::Zero(chain_.dof())),
@@ -58,7 +76,8 @@ void Arm::attachTool(btRigidBody* tool, const btTransform& flange_in_tool) {
   // The controller's model now carries the tool; the world axes of the tool body are the flange's.
   controller_.reset();
   model_ = std::make_unique<KdlModel>(chain_, payload, base_.linear().transpose() * gravity_);
-  controller_ = std::make_unique<ArmController>(*model_, chain_, robot_, impedance_, base_, dt_s_);
+  controller_ = std::make_unique<ArmController>(*model_, chain_, robot_, impedance_, base_, dt_s_,
+                                                freeFlangeInertia(flange_, payload));
 }
 
 void Arm::removeFromWorld() {
@@ -110,8 +129,9 @@ void Arm::resetJoints(const Eigen::VectorXd& q) {
   controller_->reset();
 }
 
-void Arm::control(const Eigen::Isometry3d& target, const Wrench& feedforward, const Wrench& external_at_flange) {
-  multibody_.applyTorques(controller_->update(q_, qd_, target, feedforward));
+void Arm::control(const Eigen::Isometry3d& target, const Wrench& feedforward, const Wrench& external_at_flange,
+                  const Wrench& sensed) {
+  multibody_.applyTorques(controller_->update(q_, qd_, target, feedforward, sensed));
   multibody_.applyFlangeWrench(external_at_flange);
 }
 

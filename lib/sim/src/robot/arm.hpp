@@ -30,7 +30,11 @@ class Arm {
   bool reset(const Eigen::Isometry3d& flange_pose);
   void resetJoints(const Eigen::VectorXd& q);
   /// Joint torques for this step, plus an external wrench on the flange (world, at the flange origin).
-  void control(const Eigen::Isometry3d& target, const Wrench& feedforward, const Wrench& external_at_flange);
+  /// `sensed`: the wrist sensor's latest reading (world axes, about the flange origin, tool weight tared).
+  void control(const Eigen::Isometry3d& target, const Wrench& feedforward, const Wrench& external_at_flange,
+               const Wrench& sensed);
+  /// The arm's Cartesian inertia at the flange origin (world axes), tool included.
+  Eigen::Matrix<double, 6, 6> cartesianInertia() const { return controller_->cartesianInertia(q_); }
   /// After the physics step: speed limits, kinematics, state.
   void afterStep();
 
@@ -53,6 +57,7 @@ class Arm {
   ImpedanceSpec impedance_;
   Eigen::Vector3d gravity_;
   double dt_s_;
+  FlangeSpec flange_;  ///< the free flange the operational-space law imitates
   const ContactLawSolver& laws_;
   MultibodyArm multibody_;
   std::unique_ptr<ContactLawMultiBodySolver> solver_;

@@ -25,6 +25,7 @@ RobotSpec parseObject(const common::JsonReader& r) {
   s.null_space_damping_nm_s_per_rad = r.nonNegative("null_space_damping_nm_s_per_rad", s.null_space_damping_nm_s_per_rad);
   s.singularity_damping_m = r.inRange("singularity_damping_m", 0.0, 1.0, s.singularity_damping_m);
   s.material = r.string("material", s.material);
+  s.inertia_shaping = r.boolean("inertia_shaping", s.inertia_shaping);
   r.finish();
   s.chain = std::make_shared<const UrdfChain>(loadUrdfChain(s.urdf, s.base_link, s.flange_link));
   return s;
