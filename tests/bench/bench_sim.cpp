@@ -36,11 +36,12 @@ void BM_PegPressed(benchmark::State& state) {
 }
 
 // The same press with the peg on the UR5e-class arm (worlds/robots/cobot6.json): the arm's cost next to
-// the free flange's BM_PegPressed in the same run.
+// the free flange's BM_PegPressed in the same run. Third arg: 1 the operational-space law (the default), 0 the
+// Jacobian-transpose law.
 void BM_ArmPegPressed(benchmark::State& state) {
   const char* variant = std::getenv("SKILL_BENCH_WORLD");
-  sim::World world(sim::loadWorldSpec(variant ? variant : std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json",
-                                      {"robot=robots/cobot6.json"}),
+  sim::World world(variant ? sim::loadWorldSpec(variant, {"robot=robots/cobot6.json"})
+                           : sim_test::armWorldSpec("peg_ring.json", "cobot6", state.range(2) == 1),
                    1);
   bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
   stepRate(state, world);
@@ -130,24 +131,11 @@ void BM_LandingFigures(benchmark::State& state) {
   state.counters["latency_steps"] = spec.robot ? spec.robot->latency_steps : 0;
 }
 
-// The 7-DoF arm pressing its wiper pad 10 N onto the table (worlds/tabletop.json, the wiping world): its cost in
-// contact.
-void BM_Arm7PadPressed(benchmark::State& state) {
-  sim::World world(sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/tabletop.json", {"robot=robots/arm7.json"}), 1);
-  Eigen::Isometry3d target = world.flangePose();
-  target.translation().z() = world.spec().table.top_z_m - world.flangeToToolTip().translation().z() -
-                             10.0 / world.spec().impedance.stiffness_n_per_m.z();
-  world.commandFlangePose(target);
-  for (int i = 0; i < 1000; ++i) world.step();
-  stepRate(state, world);
-}
-
 }  // namespace
 
 BENCHMARK(BM_LandingFigures)->ArgsProduct({{0, 1, 2}, {80, 20, 10}})->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Arm7PadPressed)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ArmPegPressed)->Args({3000, 6, 1})->Args({500, 6, 1})->Args({3000, 6, 0})->Args({500, 6, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PegAboveRing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmWorldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -28,9 +28,9 @@ inline sim::WorldSpec armWorldSpec(const std::string& world, const std::string& 
 }
 
 struct LandingFigures {
-  double lateral_peak_n = 0;  ///< max |(f_x, f_y)| of the true sensor wrench, contact to end of the settle
-  double normal_peak_n = 0;   ///< max |f_z| over the same window
-  double ring_shift_m = 0;    ///< how far the free ring moved (xy)
+  double lateral_peak_n = 0;    ///< max |(f_x, f_y)| of the true sensor wrench, contact to end of the settle
+  double normal_peak_n = 0;     ///< max |f_z| over the same window
+  double ring_shift_m = 0;      ///< how far the free ring moved (xy)
   double lateral_travel_m = 0;  ///< how far the tip slid sideways after the contact
   /// The inertia the contact meets at the flange (World::flangeCartesianInertia) just before the landing.
   Eigen::Matrix<double, 6, 6> inertia = Eigen::Matrix<double, 6, 6>::Zero();
@@ -82,7 +82,8 @@ inline LandingFigures landingFigures(const sim::WorldSpec& spec, double offset_m
       const sim::Wrench t = world.trueSensorWrench();
       out.lateral_peak_n = std::max(out.lateral_peak_n, t.head<2>().norm());
       out.normal_peak_n = std::max(out.normal_peak_n, std::abs(t.z()));
-      out.lateral_travel_m = std::max(out.lateral_travel_m, std::abs(world.toolTipPose().translation().x() - tip_x_at_contact));
+      out.lateral_travel_m =
+          std::max(out.lateral_travel_m, std::abs(world.toolTipPose().translation().x() - tip_x_at_contact));
       if (i - contact_step >= settle_steps) break;
     }
   }

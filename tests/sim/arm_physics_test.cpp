@@ -1,8 +1,8 @@
 // The arms' contact physics (issue 28): the landing on the free ring, the stiffness a contact sees at the tool,
 // and stability in long contact, for the operational-space law (the default) with the Jacobian-transpose law
 // beside it where the difference is the point.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "arm_landing.hpp"
 #include "sim_test_support.hpp"
@@ -19,8 +19,9 @@ Eigen::Vector3d rotateToWorld(const sim::World& world, const Eigen::Vector3d& se
 
 }  // namespace
 
-TEST_CASE("landing 2 mm off on the free ring at the task's 6 N press, the arm neither drags the peg nor shoves the ring",
-          "[sim][robot][landing]") {
+TEST_CASE(
+    "landing 2 mm off on the free ring at the task's 6 N press, the arm neither drags the peg nor shoves the ring",
+    "[sim][robot][landing]") {
   // The impact itself is the links' reflected mass meeting the ring (Λ_zz ≈ 8.6 kg against the flange's 1.2 kg):
   // no 1 kHz loop hides it (arm_controller.hpp), so its force peak is not held to the flange's. What the
   // operational-space law removes is what follows: the coupled, heavy arm sliding the peg sideways over the rim
@@ -34,9 +35,9 @@ TEST_CASE("landing 2 mm off on the free ring at the task's 6 N press, the arm ne
                                        << " m, lateral peak " << transpose.lateral_peak_n << " N");
   INFO("flange: tip slid " << flange.lateral_travel_m << " m, ring moved " << flange.ring_shift_m << " m, lateral peak "
                            << flange.lateral_peak_n << " N");
-  CHECK(shaped.normal_peak_n > 3.0);  // it did land
-  CHECK(shaped.lateral_travel_m <= 0.3e-3);     // a third of the 1 mm radial clearance
-  CHECK(shaped.ring_shift_m <= 0.1e-3);         // a few times the robot's 0.03 mm repeatability
+  CHECK(shaped.normal_peak_n > 3.0);         // it did land
+  CHECK(shaped.lateral_travel_m <= 0.3e-3);  // a third of the 1 mm radial clearance
+  CHECK(shaped.ring_shift_m <= 0.1e-3);      // a few times the robot's 0.03 mm repeatability
   CHECK(shaped.lateral_peak_n < transpose.lateral_peak_n);
   // The test can tell: the Jacobian-transpose law drags and shoves beyond both bounds.
   CHECK(transpose.lateral_travel_m > 0.3e-3);
@@ -52,8 +53,9 @@ TEST_CASE("the stiffness a contact sees at the arm's tool is the commanded one w
       // The peg hangs in the clamped ring's hole, 3 mm above the table: 1 mm of clearance to the wall.
       const Eigen::Isometry3d ring = world.groundTruth().pose("ring");
       Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
-      flange.translation() = Eigen::Vector3d(ring.translation().x(), ring.translation().y(), world.spec().table.top_z_m + 0.003) -
-                             world.flangeToToolTip().translation();
+      flange.translation() =
+          Eigen::Vector3d(ring.translation().x(), ring.translation().y(), world.spec().table.top_z_m + 0.003) -
+          world.flangeToToolTip().translation();
       world.resetFlange(flange);
       Eigen::Isometry3d target = flange;
       target.translation()[axis] += axis == 2 ? -0.005 : 0.003;  // 2 mm into the table or the wall
@@ -80,32 +82,36 @@ TEST_CASE("the stiffness a contact sees at the arm's tool is the commanded one w
 
 TEST_CASE("ten seconds of contact at the 1 ms step: the arms' joint speeds do not grow", "[sim][robot][stability]") {
   for (const std::string robot : {"cobot6", "arm7"}) {
-    // Pressed 6 N onto the ring's top face, 27 mm off the axis, by a set point below the contact.
-    sim::World world(onArm(robot), 1);
-    const Eigen::Isometry3d ring = world.groundTruth().pose("ring");
-    Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
-    flange.translation() = ring.translation() + Eigen::Vector3d(0.027, 0, 0.001) - world.flangeToToolTip().translation();
-    world.resetFlange(flange);
-    Eigen::Isometry3d target = flange;
-    target.translation().z() -= 0.001 + 6.0 / world.spec().impedance.stiffness_n_per_m.z();
-    world.commandFlangePose(target);
-    double early = 0, late = 0;
-    bool always_in_contact = true;
-    const int steps = 10000;
-    Eigen::VectorXd q_before = world.jointPositions();
-    for (int i = 0; i < steps; ++i) {
-      world.step();
-      if (i >= 500) always_in_contact = always_in_contact && world.toolInContact();
-      const Eigen::VectorXd q = world.jointPositions();
-      const double qd = (q - q_before).cwiseAbs().maxCoeff() / world.spec().dt_s;  // rad/s, the fastest joint
-      q_before = q;
-      if (i >= 1000 && i < 2000) early = std::max(early, qd);
-      if (i >= steps - 1000) late = std::max(late, qd);
+    for (const bool shaping : {true, false}) {
+      // Pressed 6 N onto the ring's top face, 27 mm off the axis, by a set point below the contact.
+      sim::World world(onArm(robot, {}, shaping), 1);
+      const Eigen::Isometry3d ring = world.groundTruth().pose("ring");
+      Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
+      flange.translation() =
+          ring.translation() + Eigen::Vector3d(0.027, 0, 0.001) - world.flangeToToolTip().translation();
+      world.resetFlange(flange);
+      Eigen::Isometry3d target = flange;
+      target.translation().z() -= 0.001 + 6.0 / world.spec().impedance.stiffness_n_per_m.z();
+      world.commandFlangePose(target);
+      double early = 0, late = 0;
+      bool always_in_contact = true;
+      const int steps = 10000;
+      Eigen::VectorXd q_before = world.jointPositions();
+      for (int i = 0; i < steps; ++i) {
+        world.step();
+        if (i >= 500) always_in_contact = always_in_contact && world.toolInContact();
+        const Eigen::VectorXd q = world.jointPositions();
+        const double qd = (q - q_before).cwiseAbs().maxCoeff() / world.spec().dt_s;  // rad/s, the fastest joint
+        q_before = q;
+        if (i >= 1000 && i < 2000) early = std::max(early, qd);
+        if (i >= steps - 1000) late = std::max(late, qd);
+      }
+      INFO(robot << (shaping ? " operational space" : " Jacobian transpose") << ": fastest joint over 1-2 s " << early
+                 << ", over 9-10 s " << late);
+      CHECK(always_in_contact);
+      CHECK(late <= std::max(early, 1e-5));
+      CHECK(late < 1e-3);
+      CHECK(world.trueSensorWrench().z() == Approx(6.0).margin(0.5));
     }
-    INFO(robot << ": fastest joint over 1-2 s " << early << ", over 9-10 s " << late);
-    CHECK(always_in_contact);
-    CHECK(late <= std::max(early, 1e-5));
-    CHECK(late < 1e-3);
-    CHECK(world.trueSensorWrench().z() == Approx(6.0).margin(0.5));
   }
 }

@@ -164,8 +164,9 @@ struct RobotSpec {
   double null_space_damping_nm_s_per_rad = 0.5;
   double singularity_damping_m = 0.02;  ///< λ of the damped least-squares pseudo-inverse
   /// true: operational-space impedance, the tool behaves like the free flange's mass and inertia (the wrist
-  /// sensor's wrench fed back); false: Jacobian-transpose impedance, the arm's own Cartesian inertia at the tool.
-  bool inertia_shaping = true;
+  /// sensor's wrench fed back; needs a prompt 1 kHz loop); false: Jacobian-transpose impedance, the arm's own
+  /// Cartesian inertia at the tool.
+  bool inertia_shaping = false;
   std::string material;               ///< of the link colliders; empty: the tool's
   /// The URDF's chain, read once when the spec is parsed and shared by every World built from it (a run
   /// builds one per trial). Not a file key; null in a spec made in code: the World then reads `urdf`.

@@ -96,8 +96,8 @@ void ArmController::taskInertia() {
   minv_jt_ = joint_ldlt_.solve(jt_);
   Eigen::Matrix<double, 6, 6> mobility;
   mobility.noalias() = jac_ * minv_jt_;  // J M⁻¹ Jᵀ
-  const Eigen::Matrix<double, 6, 1> s = (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, kTaskLength_m, kTaskLength_m,
-                                         kTaskLength_m).finished();
+  const Eigen::Matrix<double, 6, 1> s =
+      (Eigen::Matrix<double, 6, 1>() << 1, 1, 1, kTaskLength_m, kTaskLength_m, kTaskLength_m).finished();
   mobility = s.asDiagonal() * mobility * s.asDiagonal();
   task_eigen_.compute(mobility);
   Eigen::Matrix<double, 6, 1> inverse = task_eigen_.eigenvalues();
@@ -164,8 +164,8 @@ void ArmController::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
       filtered_.segment<3>(3 * block) += alpha * (sensed_world.segment<3>(3 * block) - filtered_.segment<3>(3 * block));
     }
     const Wrench load = feedforward_world + filtered_;
-    const Eigen::Matrix3d inertia_target = rd.transpose() * pose.linear() * desired_.inertia_kg_m2 *
-                                           pose.linear().transpose() * rd;
+    const Eigen::Matrix3d inertia_target =
+        rd.transpose() * pose.linear() * desired_.inertia_kg_m2 * pose.linear().transpose() * rd;
     const Eigen::Vector3d e_lin = rd.transpose() * e.head<3>(), e_rot = rd.transpose() * e.tail<3>();
     const Eigen::Vector3d v_lin = rd.transpose() * twist.head<3>(), w_rot = rd.transpose() * twist.tail<3>();
     const Eigen::Vector3d f_lin = rd.transpose() * load.head<3>(), f_rot = rd.transpose() * load.tail<3>();
@@ -182,13 +182,22 @@ void ArmController::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
     accel.head<3>() = rd * dv_lin / h;
     accel.tail<3>() = rd * dv_rot / h;
     const Wrench task_force = lambda_task_ * accel - filtered_;
-    tau.noalias() = jac_.transpose() * task_force;
     // N τ₀ = τ₀ − Jᵀ Λ J M⁻¹ τ₀ (M⁻¹ Jᵀ is at hand: J M⁻¹ τ₀ = (M⁻¹ Jᵀ)ᵀ τ₀, M symmetric).
     posture_ = k_null_ * (home_ - q) - d_null_ * qd;
     const Wrench through_task = lambda_task_ * (minv_jt_.transpose() * posture_);
-    tau += posture_;
-    tau.noalias() -= jac_.transpose() * through_task;
-    addGravityCoriolis(q, qd, tau);
+    damp_ = posture_;
+    damp_.noalias() -= jac_.transpose() * through_task;
+    addGravityCoriolis(q, qd, damp_);  // what holds the arm, before the task's share
+    bqd_.noalias() = jac_.transpose() * task_force;
+    // A far set point asks the light tool for an acceleration the motors cannot give: clipping joint by
+    // joint would turn the task force and break the decoupling (the arm swings), so the task torque is
+    // scaled as a whole to fit the effort limits (its direction kept, as in Khatib's saturation).
+    double scale = 1.0;
+    for (int i = 0; i < bqd_.size(); ++i) {
+      const double room = std::max(0.0, effort_[i] - std::abs(damp_[i]));
+      if (std::abs(bqd_[i]) > room) scale = std::min(scale, room / std::abs(bqd_[i]));
+    }
+    tau = damp_ + scale * bqd_;
   } else {
     Eigen::Matrix<double, 6, 6> k = Eigen::Matrix<double, 6, 6>::Zero(), d = k;
     k.topLeftCorner<3, 3>() = rd * impedance_.stiffness_n_per_m.asDiagonal() * rd.transpose();

@@ -1,7 +1,7 @@
 #pragma once
 // Joint-torque Cartesian impedance at the flange (Bullet-free), in one of two forms (RobotSpec::inertia_shaping).
 //
-// Operational-space impedance (inertia_shaping, the default). The tool is made to behave like the free
+// Operational-space impedance (inertia_shaping true). The tool is made to behave like the free
 // flange: a rigid body of the flange's and tool's mass m_d and inertia I_d (Λ_d) on the impedance spring and
 // damper, whatever the links behind it weigh. Per axis i of the set-point frame, the velocity change wanted
 // over the control period h is the free flange's (impedance_law.hpp):
@@ -21,10 +21,10 @@
 // where the arm cannot move). N = I − Jᵀ Λ J M⁻¹ is the dynamically consistent null-space projector: the
 // posture torque changes no task acceleration.
 //
-// Jacobian-transpose impedance (inertia_shaping false; what Franka's cartesian_impedance_example_controller
-// does): τ = Jᵀ (K e + f_ff) − M (M + h B)⁻¹ B q̇ + g + c + N (K_n (q_home − q) − D_n q̇), B = Jᵀ D J taken
-// implicitly over h (an explicit Jᵀ D J q̇ blows up on the wrist's small inertia), N = I − Jᵀ J⁺ᵀ with the
-// damped least-squares J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹. The tool then carries the arm's Λ into every contact.
+// Jacobian-transpose impedance (inertia_shaping false, the default; what Franka's
+// cartesian_impedance_example_controller does): τ = Jᵀ (K e + f_ff) − M (M + h B)⁻¹ B q̇ + g + c + N (K_n (q_home − q) −
+// D_n q̇), B = Jᵀ D J taken implicitly over h (an explicit Jᵀ D J q̇ blows up on the wrist's small inertia), N = I − Jᵀ
+// J⁺ᵀ with the damped least-squares J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹. The tool then carries the arm's Λ into every contact.
 //
 // τ is clipped to the joints' effort limits. A new τ is computed every 1/controller_rate_hz and held in
 // between (zero-order hold); with latency n it is applied n physics steps after its measurement.
@@ -93,7 +93,7 @@ class ArmController {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> lin_eigen_;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> rot_eigen_;
   Eigen::Matrix3d flange_rotation_ = Eigen::Matrix3d::Identity();
-  Wrench filtered_ = Wrench::Zero();  ///< the sensed wrench as the law feeds it back
+  Wrench filtered_ = Wrench::Zero();       ///< the sensed wrench as the law feeds it back
   std::vector<Eigen::VectorXd> pipeline_;  ///< ring of latency + 1 torques
   std::size_t head_ = 0;
   long long step_ = 0;
