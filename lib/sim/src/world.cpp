@@ -253,6 +253,14 @@ Eigen::VectorXd World::jointPositions() const {
   return impl_->arm ? impl_->arm->jointPositions() : Eigen::VectorXd();
 }
 
+void World::jointPositions(Eigen::VectorXd& out) const {
+  if (impl_->arm) {
+    out = impl_->arm->jointPositions();
+  } else {
+    out.resize(0);
+  }
+}
+
 void World::resetJointPositions(const Eigen::VectorXd& q) {
   Impl& s = *impl_;
   if (!s.arm || q.size() != s.arm->jointPositions().size())

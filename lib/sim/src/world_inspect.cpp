@@ -48,6 +48,35 @@ void World::bodyPoses(std::vector<Eigen::Isometry3d>& out) const {
   for (int l = 0; l < links; ++l) out[i++] = s.arm->linkPose(l);
 }
 
+ArmChain World::armChain() const {
+  const Impl& s = *impl_;
+  ArmChain out;
+  if (!s.arm) return out;
+  const detail::UrdfChain& chain = s.arm->chain();
+  out.base = kLinkPrefix + chain.base.name;
+  out.base_pose = s.arm->baseFrame();
+  std::string parent = out.base;
+  int index = 0;
+  for (const detail::ChainLink& link : chain.links) {
+    ArmJoint j;
+    j.name = link.joint_name;
+    j.parent = parent;
+    j.child = kLinkPrefix + link.name;
+    j.origin = link.joint_origin;
+    j.axis = link.axis;
+    switch (link.joint_type) {
+      case detail::JointType::fixed: j.type = ArmJoint::Type::fixed; break;
+      case detail::JointType::revolute:
+      case detail::JointType::continuous: j.type = ArmJoint::Type::revolute; break;
+      case detail::JointType::prismatic: j.type = ArmJoint::Type::prismatic; break;
+    }
+    if (link.moving()) j.index = index++;
+    parent = j.child;
+    out.joints.push_back(std::move(j));
+  }
+  return out;
+}
+
 std::vector<ShapePrimitive> World::linkShapes(const std::string& name) const {
   const Impl& s = *impl_;
   if (s.arm && name.rfind(kLinkPrefix, 0) == 0) {

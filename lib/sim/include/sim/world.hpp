@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/arm_chain.hpp"
 #include "sim/depth_image.hpp"
 #include "sim/physics_error.hpp"
 #include "sim/shape_primitive.hpp"
@@ -110,6 +111,12 @@ class World {
   /// Robot worlds (spec().robot): the arm's joint positions (rad or m, URDF chain order); empty for
   /// the free flange.
   Eigen::VectorXd jointPositions() const;
+  /// The same into `out` (resized once, then allocation-free: for per-frame recorders).
+  void jointPositions(Eigen::VectorXd& out) const;
+  /// Robot worlds: the arm's chain from its base link to its flange link (every "link:" body after the base),
+  /// from which armLinkPoses(armChain(), jointPositions()) gives the links' bodyPoses(); no joints for the
+  /// free flange.
+  ArmChain armChain() const;
   /// Robot worlds: puts the arm at rest at `q` (tool with it) and makes that flange pose the set point.
   /// Throws std::invalid_argument without an arm or for a wrong size.
   void resetJointPositions(const Eigen::VectorXd& q);

@@ -46,6 +46,8 @@ class Arm {
   const Eigen::VectorXd& jointPositions() const { return q_; }
   const Eigen::VectorXd& jointVelocities() const { return qd_; }
   const UrdfChain& chain() const { return chain_; }
+  /// The base link frame, world (as the robot file places it).
+  const Eigen::Isometry3d& baseFrame() const { return base_; }
 
  private:
   /// Brings revolute angles into their limits by whole turns where that suffices; false if any stays out.
