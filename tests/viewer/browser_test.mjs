@@ -3,6 +3,10 @@
 //   * the scene holds the recorded trial's bodies;
 //   * seeking to a recorded frame's time puts the peg at the recorded pose (<= 0.1 mm), for several frames,
 //     and every other moving body (an arm's links, each collision primitive at its origin in the link) too;
+//   * an arm recording stores joint positions and the chain, not link poses: the page's links are where this
+//     test's own forward kinematics of the recorded joint positions puts them (<= 0.01 mm), and the tool,
+//     recorded as a body of its own, keeps one pose in the flange link's frame so computed (the kinematics
+//     agree with the physics); a recording in the older layout (link poses) is drawn at its poses;
 //   * the bodies that never move (the table, an arm's base) are where the header puts them;
 //   * the tree panel shows, at those times, the statuses the trial's .btlog (the C++ tick trace) gives;
 //   * a screenshot of the page, and of the 3-D canvas alone, is not blank;
@@ -13,6 +17,7 @@ import { join, resolve } from 'node:path';
 import { inflateSync } from 'node:zlib';
 import { launchChromium } from './cdp.mjs';
 import { decodePng, colourStats } from './png.mjs';
+import { angle, chainPoses, compose, inverse } from './poses.mjs';
 
 const [chromium, page, resultDir, screenshot] = process.argv.slice(2);
 const failures = [];
@@ -55,17 +60,6 @@ function btlogStatuses(records, nodes, t) {
   return status;
 }
 
-// Poses are [x y z qx qy qz qw]; compose(a, b) is a·b, angle(qa, qb) the rotation between two quaternions.
-const qmul = (a, b) => [a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1], a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-  a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3], a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]];
-const rotate = (q, v) => qmul(qmul(q, [...v, 0]), [-q[0], -q[1], -q[2], q[3]]).slice(0, 3);
-const compose = (a, b) => [...rotate(a.slice(3), b.slice(0, 3)).map((v, i) => v + a[i]), ...qmul(a.slice(3), b.slice(3))];
-// (atan2 of the relative rotation's parts: acos of the dot product loses half the digits near 1, and the
-// recorded quaternions are float32.)
-const angle = (qa, qb) => {
-  const r = qmul([-qa[0], -qa[1], -qa[2], qa[3]], qb);
-  return 2 * Math.atan2(Math.hypot(r[0], r[1], r[2]), Math.abs(r[3]));
-};
 const poseError = (drawn, want) => ({
   m: Math.hypot(...drawn.position.map((v, i) => v - want[i])), rad: angle(drawn.quaternion, want.slice(3, 7)),
 });
@@ -73,6 +67,10 @@ const poseError = (drawn, want) => ({
 const runs = join(resultDir, 'runs');
 const recFile = readdirSync(runs).filter((f) => f.endsWith('.rec')).sort()[0];
 const rec = readRecording(join(runs, recFile));
+const chain = rec.header.chain;
+const dof = chain ? chain.joints.filter((j) => j.index >= 0).length : 0;
+// Expected pose of a moving body at frame k: recorded, or for an arm link from the recorded joint positions.
+const expectedPose = (k, name) => (chain && !(`pose:${name}` in rec.offsets) ? chainPoses(chain, rec.at(k, chain.channel, dof))[name] : rec.at(k, `pose:${name}`, 7));
 const btlog = readBtlog(join(runs, recFile.replace(/\.rec$/, '.btlog')));
 const trialId = `${recFile.replace(/\.i\d+\.rec$/, '')}:${Number(recFile.match(/\.i(\d+)\.rec$/)[1])}`;
 
@@ -131,7 +129,30 @@ try {
   check(JSON.stringify(bodies) === JSON.stringify(expected), `the scene holds the recorded bodies (${expected.join(', ')}); page: ${bodies.join(', ')}`);
 
   const n = rec.header.frame_count, nodes = rec.header.tree.nodes.length;
-  const moving = rec.header.bodies.filter((b) => `pose:${b.name}` in rec.offsets);
+  const isArmLink = (b) => b.name.startsWith('link:') && !b.pose;
+  const moving = rec.header.bodies.filter((b) => `pose:${b.name}` in rec.offsets || (chain && isArmLink(b)));
+  if (chain) {
+    const stored = rec.header.bodies.filter((b) => `pose:${b.name}` in rec.offsets && isArmLink(b));
+    check(stored.length === 0 && rec.header.channels.find((c) => c.name === chain.channel)?.size === dof && dof > 0 &&
+      chain.joints.map((j) => j.child).sort().join() === rec.header.bodies.filter(isArmLink).map((b) => b.name).sort().join(),
+      `the arm recording stores ${dof} joint positions per frame and no link pose; its chain names the ${chain.joints.length} moving links`);
+    // The tool is a body of its own, held on the flange link by the physics: in the flange frame that the
+    // kinematics give, it stays put while the arm moves (a wrong joint sign or origin would swing it by
+    // centimetres), up to the give of Bullet's fixed joint under the press (0.1 mm on cobot6, 0.4 mm on
+    // ur5_mesh).
+    const flange = chain.joints[chain.joints.length - 1].child;
+    let spread = { m: 0, rad: 0 }, first = null, travel = 0;
+    for (let k = 0; k < n; k += Math.max(1, Math.floor(n / 200))) {
+      const inFlange = compose(inverse(expectedPose(k, flange)), rec.at(k, 'pose:tool', 7));
+      first ??= inFlange;
+      travel = Math.max(travel, Math.hypot(...rec.at(k, 'pose:tool', 3).map((v, i) => v - rec.at(0, 'pose:tool', 3)[i])));
+      const e = poseError({ position: inFlange.slice(0, 3), quaternion: inFlange.slice(3) }, first);
+      spread = { m: Math.max(spread.m, e.m), rad: Math.max(spread.rad, e.rad) };
+    }
+    check(travel > 0.01 && spread.m <= 1e-3 && spread.rad <= 2e-3,
+      `the recorded tool keeps its pose in the kinematics' flange frame while it travels ${(travel * 1e3).toFixed(0)} mm: ` +
+      `within ${(spread.m * 1e3).toFixed(4)} mm, ${(spread.rad * 1e3).toFixed(4)} mrad`);
+  }
   const links = rec.header.bodies.filter((b) => b.name.startsWith('link:'));
   if (links.length) {
     const counts = await evaluate('window.viewer.meshCounts()');
@@ -160,7 +181,7 @@ try {
     if (Math.hypot(...want.map((v, i) => v - rec.at(0, 'pose:tool', 3)[i])) > 1e-3) ++moved;
     // Every moving body, and each mesh of a compound at its primitive's origin in the body.
     for (const b of moving) {
-      const recorded = rec.at(k, `pose:${b.name}`, 7);
+      const recorded = expectedPose(k, b.name);
       const targets = b.shape === 'compound' ? b.parts.map((p, i) => [i, compose(recorded, p.origin)]) : [[undefined, recorded]];
       for (const [i, wantPose] of targets) {
         const e = poseError(await evaluate(`window.viewer.${i === undefined ? 'bodyPose' : 'meshPose'}(${JSON.stringify(b.name)}${i === undefined ? '' : ', ' + i})`), wantPose);
@@ -171,7 +192,8 @@ try {
     const fromLog = btlogStatuses(btlog, nodes, t);
     check(JSON.stringify(shown) === JSON.stringify(fromLog), `t = ${t.toFixed(3)} s: the tree panel shows the .btlog statuses [${fromLog.join(' ')}]`);
   }
-  check(worst.m <= 1e-4 && worst.rad <= 1e-4, `all ${moving.length} moving bodies${links.length ? ' (each link primitive at its origin)' : ''} drawn at the recorded pose in those frames: worst ${(worst.m * 1e3).toFixed(4)} mm, ${(worst.rad * 1e3).toFixed(4)} mrad${worst.body ? ' (' + worst.body + ')' : ''}`);
+  const tolerance = chain ? 1e-5 : 1e-4;  // float32 poses, or doubles from float32 joint positions
+  check(worst.m <= tolerance && worst.rad <= tolerance, `all ${moving.length} moving bodies${links.length ? ' (each link primitive at its origin)' : ''} drawn at the ${chain ? 'kinematics\' pose of the recorded joint positions' : 'recorded pose'} in those frames: worst ${(worst.m * 1e3).toFixed(4)} mm, ${(worst.rad * 1e3).toFixed(4)} mrad${worst.body ? ' (' + worst.body + ')' : ''}`);
   check(moved >= 2, 'the peg moves during the trial (the pose check is not trivial)');
   // Around tick times where the tree changes: 0.5 ms before and after, the panel follows the .btlog.
   const ticks = [...new Set(btlog.map((r) => r.t_us))];

@@ -4,6 +4,8 @@
 # recorded; "arm": the same experiment on the URDF arm worlds/robots/cobot6.json, 1 seed x 2 insertions;
 # "wiping": the nominal wiping experiment, seed 1, cut at 12 s (the approach and two strokes; one run, one
 # recorded trial); "mesh_arm": as "arm" on worlds/robots/ur5_mesh.json, whose links are convex hulls of meshes.
+# "arm" also rewrites its recordings in the older layout (link poses, tests/viewer/old_layout.mjs) and tests
+# that page too.
 # Exit 77 (ctest: skipped, not passed) when there is no browser or no node.
 # Usage: run_browser_test.sh HARNESS SOURCE_DIR WORK_DIR [MODE]
 set -euo pipefail
@@ -31,4 +33,10 @@ rm -rf "$work"
 mkdir -p "$work"
 "$harness" run "$experiment" --out "$work/result" --quiet "${run[@]}" --record all >/dev/null
 "$harness" view "$work/result" --out "$work/page.html"
-exec node "$source/tests/viewer/browser_test.mjs" "$chromium" "$work/page.html" "$work/result" "$work/screenshot.png"
+node "$source/tests/viewer/browser_test.mjs" "$chromium" "$work/page.html" "$work/result" "$work/screenshot.png"
+# "arm": the same trials rewritten in the older layout (every link's pose per frame) still open and draw.
+if [[ $mode == arm ]]; then
+  node "$source/tests/viewer/old_layout.mjs" "$work/result" "$work/old_layout"
+  "$harness" view "$work/old_layout" --out "$work/old_layout.html"
+  node "$source/tests/viewer/browser_test.mjs" "$chromium" "$work/old_layout.html" "$work/old_layout" "$work/old_layout.png"
+fi

@@ -1,5 +1,6 @@
 // Decodes a trial recording (.rec, layout in lib/tasks/include/tasks/recording/trial_recording.hpp).
 import { unzlibSync } from 'fflate';
+import { addLinkPoseChannels } from './kinematics.js';
 
 export function base64ToBytes(b64) {
   const bin = atob(b64);
@@ -38,7 +39,8 @@ export function decodeRecording(bytes) {
     contactStart[k + 1] = contactStart[k] + frames[k * stride + offsets.contacts];
   const times = new Float32Array(header.frame_count);
   for (let k = 0; k < header.frame_count; ++k) times[k] = frames[k * stride];
-  return { header, stride, offsets, frames, contacts, contactStart, times };
+  // An arm's links: from the joint positions and the header's chain (older files stored their poses).
+  return addLinkPoseChannels({ header, stride, offsets, frames, contacts, contactStart, times });
 }
 
 /// The frame shown at time t: the last one at or before t.

@@ -6,11 +6,11 @@ namespace tasks::peg_ring {
 
 std::vector<RecordChannel> PegRingContext::recordChannels(const sim::World& world) {
   // Bodies that never move (the table, an arm's base) are posed in the header. Every other body's pose is
-  // x y z qx qy qz qw.
+  // x y z qx qy qz qw, except an arm's links: the joint positions and the header's chain give them.
   std::vector<RecordChannel> channels = bodyPoseChannels(world);
   // The actual flange is "pose:flange" (free flange: the body's centre; the mount face, the sensor frame, is
-  // half its height below along its −z) or the arm's flange link: not stored twice, so that a 20-attempt
-  // insertion stays under 200 kB.
+  // half its height below along its −z) or the arm's flange link (from the joint positions): not stored
+  // twice, so that a 20-attempt insertion stays under 200 kB.
   channels.push_back({"flange_commanded", 7});  ///< the impedance set point (mount face)
   channels.push_back({"wrench_true", 6});       ///< noise-free, unfiltered, tared (sensor frame)
   channels.push_back({"wrench_measured", 6});   ///< what the robot reads (noise, filter, drift)

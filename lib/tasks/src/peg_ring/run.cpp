@@ -42,21 +42,24 @@ Wrench calibrationDescent(PegRingContext& ctx, const sim::WorldSpec& world_spec,
 // The header of a recorded trial: the scene, the run's setup, the trial's record and its tick trace.
 common::Json recordingHeader(const PegRingSpec& spec, const RunHeader& run, const sim::World& world,
                              const bt::Tree& tree, const bt::TickTrace& trace, const TrialRecord& rec) {
-  return {{"task", "peg_ring"},
-          {"experiment", run.experiment},
-          {"group", run.group},
-          {"run_id", run.run_id},
-          {"seed", run.seed},
-          {"policy", run.policy},
-          {"insertion", rec.insertion},
-          {"bodies", sceneJson(world)},
-          {"sensor_frame", sensorFrameJson(world)},
-          {"thresholds", {{"contact_threshold_n", spec.sensing.contact_threshold_n},
-                          {"success_threshold_n", spec.sensing.success_threshold_n},
-                          {"torque_length_m", spec.sensing.torque_length_m}}},
-          {"run_header", toJson(run)},
-          {"trial", toJson(rec)},
-          {"tree", treeRecordingJson(tree, trace)}};
+  common::Json header = {{"task", "peg_ring"},
+                         {"experiment", run.experiment},
+                         {"group", run.group},
+                         {"run_id", run.run_id},
+                         {"seed", run.seed},
+                         {"policy", run.policy},
+                         {"insertion", rec.insertion},
+                         {"bodies", sceneJson(world)},
+                         {"sensor_frame", sensorFrameJson(world)},
+                         {"thresholds",
+                          {{"contact_threshold_n", spec.sensing.contact_threshold_n},
+                           {"success_threshold_n", spec.sensing.success_threshold_n},
+                           {"torque_length_m", spec.sensing.torque_length_m}}},
+                         {"run_header", toJson(run)},
+                         {"trial", toJson(rec)},
+                         {"tree", treeRecordingJson(tree, trace)}};
+  addArmChain(header, world);
+  return header;
 }
 
 Eigen::Vector2d trueCentre(const sim::GroundTruth& truth) { return truth.pose("ring").translation().head<2>(); }

@@ -85,6 +85,26 @@ common::Json sceneJson(const sim::World& world) {
   return bodies;
 }
 
+common::Json armChainJson(const sim::World& world) {
+  const sim::ArmChain chain = world.armChain();
+  common::Json joints = common::Json::array();
+  for (const sim::ArmJoint& j : chain.joints) {
+    const char* type = j.type == sim::ArmJoint::Type::revolute    ? "revolute"
+                       : j.type == sim::ArmJoint::Type::prismatic ? "prismatic"
+                                                                   : "fixed";
+    joints.push_back({{"name", j.name}, {"type", type}, {"parent", j.parent}, {"child", j.child},
+                      {"origin", pose(j.origin)}, {"axis", vec(j.axis)}, {"index", j.index}});
+  }
+  return {{"base", chain.base},
+          {"base_pose", pose(chain.base_pose)},
+          {"channel", "joint_positions"},
+          {"joints", joints}};
+}
+
+void addArmChain(common::Json& header, const sim::World& world) {
+  if (world.spec().robot) header["chain"] = armChainJson(world);
+}
+
 common::Json sensorFrameJson(const sim::World& world) {
   const std::vector<std::string> names = world.bodyNames();
   // Free flange: the mount face, half the flange body's height below its centre. Arm: the flange link's

@@ -7,10 +7,19 @@
 
 namespace tasks {
 
+namespace {
+
+bool isArmLink(const std::string& name) { return name.rfind("link:", 0) == 0; }
+
+}  // namespace
+
 std::vector<RecordChannel> bodyPoseChannels(const sim::World& world) {
   std::vector<RecordChannel> channels;
   const std::vector<std::string> names = world.bodyNames();
-  for (std::size_t i = world.staticBodyCount(); i < names.size(); ++i) channels.push_back({"pose:" + names[i], 7});
+  for (std::size_t i = world.staticBodyCount(); i < names.size(); ++i)
+    if (!isArmLink(names[i])) channels.push_back({"pose:" + names[i], 7});
+  const auto dof = static_cast<int>(world.jointPositions().size());
+  if (dof > 0) channels.push_back({"joint_positions", dof});
   return channels;
 }
 
@@ -22,9 +31,20 @@ float* putPose(float* out, const Eigen::Isometry3d& pose) {
   return out + 7;
 }
 
-float* putBodyPoses(const sim::World& world, std::vector<Eigen::Isometry3d>& scratch, float* out) {
-  world.bodyPoses(scratch);
-  for (std::size_t i = world.staticBodyCount(); i < scratch.size(); ++i) out = putPose(out, scratch[i]);
+float* putBodyPoses(const sim::World& world, BodyPoseScratch& scratch, float* out) {
+  if (!scratch.sized) {
+    const std::vector<std::string> names = world.bodyNames();
+    scratch.arm_links = 0;
+    for (std::size_t i = world.staticBodyCount(); i < names.size(); ++i)
+      scratch.arm_links += isArmLink(names[i]) ? 1 : 0;
+    scratch.sized = true;
+  }
+  world.bodyPoses(scratch.poses);
+  for (std::size_t i = world.staticBodyCount(); i + scratch.arm_links < scratch.poses.size(); ++i)
+    out = putPose(out, scratch.poses[i]);
+  world.jointPositions(scratch.joint_positions);
+  for (Eigen::Index i = 0; i < scratch.joint_positions.size(); ++i)
+    *out++ = static_cast<float>(scratch.joint_positions[i]);
   return out;
 }
 

@@ -77,7 +77,7 @@ std::vector<RecordChannel> recordChannels(const sim::World& world) {
 
 /// One frame of a recorded run: poses, set point, wrenches, active skill, the contacts of the last step.
 void recordFrame(TrialRecorder& recorder, const sim::World& world, const WipingController& controller,
-                 std::vector<Eigen::Isometry3d>& poses, std::vector<sim::ContactForce>& contacts) {
+                 BodyPoseScratch& poses, std::vector<sim::ContactForce>& contacts) {
   float* out = putPose(putBodyPoses(world, poses, recorder.addFrame(world.time_s()) + 2), world.commandedFlangePose());
   const sim::Wrench truth = world.trueSensorWrench(), measured = world.sensorWrench();
   for (int i = 0; i < 6; ++i) out[i] = static_cast<float>(truth[i]);
@@ -135,7 +135,7 @@ WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const
   bt::TickTrace trace(tree, 1 << 16);
   if (options.record_rate_hz > 0)
     result.recorder = std::make_shared<TrialRecorder>(options.record_rate_hz, recordChannels(world), spec.max_sim_time_s);
-  std::vector<Eigen::Isometry3d> poses;
+  BodyPoseScratch poses;
   std::vector<sim::ContactForce> contacts;
   auto record = [&] {
     if (result.recorder && result.recorder->due(world.time_s())) recordFrame(*result.recorder, world, controller, poses, contacts);
@@ -204,6 +204,7 @@ WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const
                                           {"parts_initial_m", points(result.parts_initial_m)},
                                           {"parts_final_m", points(result.parts_final_m)}}},
                                {"tree", treeRecordingJson(tree, trace)}};
+    addArmChain(result.recording_header, world);
     result.btlog = bt::encodeBtLog(tree, trace.transitions(), 0);
   }
   std::ostringstream lines;

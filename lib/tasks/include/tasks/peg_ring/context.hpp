@@ -13,6 +13,7 @@
 #include "tasks/peg_ring/policy.hpp"
 #include "tasks/peg_ring/records.hpp"
 #include "tasks/peg_ring/wrench_window.hpp"
+#include "tasks/recording/trial_files.hpp"
 #include "tasks/recording/trial_recording.hpp"
 
 namespace tasks::peg_ring {
@@ -173,7 +174,7 @@ class PegRingContext {
 
   TrialRecorder* recorder_ = nullptr;
   int active_skill_ = 0;  ///< recorded: 0 none, 1 transfer, 2 descend, 3 retract
-  std::vector<Eigen::Isometry3d> body_poses_;
+  BodyPoseScratch body_poses_;
   std::vector<sim::ContactForce> contact_forces_;
 };
 

@@ -12,10 +12,21 @@
 
 namespace tasks {
 
-/// "pose:<body>" (x y z qx qy qz qw) for each body of `world` after its static ones, in bodyNames() order.
+/// "pose:<body>" (x y z qx qy qz qw) for each body of `world` after its static ones, in bodyNames() order,
+/// except an arm's links: their poses follow from the joint positions, so a robot world has one channel
+/// "joint_positions" (rad or m, World::jointPositions() order) instead, and the header its chain
+/// (armChainJson).
 std::vector<RecordChannel> bodyPoseChannels(const sim::World& world);
-/// Writes those poses at `out` (scratch: reused between frames); returns the float after them.
-float* putBodyPoses(const sim::World& world, std::vector<Eigen::Isometry3d>& scratch, float* out);
+
+/// What putBodyPoses reuses from frame to frame (sized on the first frame, then allocation-free).
+struct BodyPoseScratch {
+  std::vector<Eigen::Isometry3d> poses;
+  Eigen::VectorXd joint_positions;
+  std::size_t arm_links = 0;  ///< the "link:" bodies bodyPoses() ends with (the base excepted)
+  bool sized = false;
+};
+/// Writes the values of those channels at `out`; returns the float after them.
+float* putBodyPoses(const sim::World& world, BodyPoseScratch& scratch, float* out);
 /// Writes x y z qx qy qz qw at `out`; returns out + 7.
 float* putPose(float* out, const Eigen::Isometry3d& pose);
 
