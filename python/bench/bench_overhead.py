@@ -24,20 +24,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXPERIMENT = str(ROOT / "experiments" / "peg_ring.json")
 
 
-class WrappedBls:
-    name = "wrapped_bls"
-
-    def begin_run(self, context):
-        self.model = sh.BlsModel(context, update="greville")
-
-    def calibrate(self, wrenches, corrections):
-        self.model.fit(wrenches, corrections)
-
-    def predict(self, wrench):
-        return self.model.predict(wrench)
-
-    def update(self, wrenches, corrections):
-        self.model.update(wrenches, corrections)
+WrappedBls = sh.CppBls
 
 
 class Constant:

@@ -8,15 +8,11 @@ paper-regime result.
 
     PYTHONPATH=build/release/python python3 python/examples/knn_policy.py --out /tmp/knn
 """
-import argparse
-import pathlib
 
 import numpy as np
 from sklearn.neighbors import KNeighborsRegressor
 
-import skill_harness as sh
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+import example_run
 
 
 class KnnPolicy:
@@ -49,20 +45,5 @@ class KnnPolicy:
         self.refit()
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", required=True, help="result directory to create")
-    p.add_argument("--experiment", default=str(ROOT / "experiments" / "peg_ring_paper.json"))
-    p.add_argument("--reference", default=str(ROOT / "results" / "peg_ring" / "paper_regime"))
-    p.add_argument("--seeds", default="1..10")
-    p.add_argument("--jobs", type=int, default=2)
-    a = p.parse_args()
-    # The labels of bls_polar: the hole's centre the cell locates after each success.
-    report = sh.run(a.experiment, a.out, seeds=a.seeds, jobs=a.jobs, policy=KnnPolicy(),
-                    overrides={"policy.relabel": "located_centre"}, check=True)
-    print(report["screen"])
-    print(sh.compare(a.reference, a.out, against="bls_polar"))
-
-
 if __name__ == "__main__":
-    main()
+    example_run.main(KnnPolicy(), __doc__.splitlines()[0])

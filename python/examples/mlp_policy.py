@@ -8,15 +8,12 @@ committed paper-regime result.
 
     PYTHONPATH=build/release/python python3 python/examples/mlp_policy.py --out /tmp/mlp
 """
-import argparse
-import pathlib
 
 import numpy as np
 import torch
 
-import skill_harness as sh
+import example_run
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 MM = 1e3  # the network works in millimetres: corrections of 1-5 mm are then of order one
 
 
@@ -60,19 +57,5 @@ class MlpPolicy:
         self.train(self.update_steps)
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", required=True, help="result directory to create")
-    p.add_argument("--experiment", default=str(ROOT / "experiments" / "peg_ring_paper.json"))
-    p.add_argument("--reference", default=str(ROOT / "results" / "peg_ring" / "paper_regime"))
-    p.add_argument("--seeds", default="1..10")
-    p.add_argument("--jobs", type=int, default=2)
-    a = p.parse_args()
-    report = sh.run(a.experiment, a.out, seeds=a.seeds, jobs=a.jobs, policy=MlpPolicy(),
-                    overrides={"policy.relabel": "located_centre"}, check=True)
-    print(report["screen"])
-    print(sh.compare(a.reference, a.out, against="bls_polar"))
-
-
 if __name__ == "__main__":
-    main()
+    example_run.main(MlpPolicy(), __doc__.splitlines()[0])

@@ -18,9 +18,10 @@ from ._core import fit as _fit, rollout as _rollout
 from .runner import run, RunsFailed
 from .results import load_results, Results
 from .env import PegRingEnv
+from .policy import CppBls
 
 __all__ = ["InputError", "RunsFailed", "Skill", "PolicyContext", "BlsModel", "validate", "run", "table",
-           "compare", "load_results", "Results", "fit", "rollout", "PegRingEnv"]
+           "compare", "load_results", "Results", "fit", "rollout", "PegRingEnv", "CppBls"]
 
 
 def validate(*paths):

@@ -44,3 +44,26 @@ learned in one run never reaches another, and nothing a run learns comes back to
 exception raised by any method fails that run: its error in ``summary.json`` (``failed_runs``) carries the
 method's name and the Python traceback; the other runs go on.
 """
+
+
+class CppBls:
+    """The C++ policy's BLS behind this protocol, learning by Greville's update as the ``bls`` policy does.
+
+    A run with it gives the ``bls`` policy's attempts bit for bit (tested), so it is the baseline a Python
+    policy is measured against, and a starting point to subclass (override ``predict`` to post-process the
+    BLS's answer, say)."""
+
+    name = "wrapped_bls"
+
+    def begin_run(self, context):
+        from ._core import BlsModel
+        self.model = BlsModel(context, update="greville")
+
+    def calibrate(self, wrenches, corrections):
+        self.model.fit(wrenches, corrections)
+
+    def predict(self, wrench):
+        return self.model.predict(wrench)
+
+    def update(self, wrenches, corrections):
+        self.model.update(wrenches, corrections)

@@ -34,22 +34,8 @@ class NumpyFrozenBls:
         return np.concatenate([z, h]) @ self.weights
 
 
-class WrappedBls:
-    """The C++ BLS itself behind the Python protocol, learning by Greville's update as `bls` does."""
-
-    name = "wrapped_bls"
-
-    def begin_run(self, context):
-        self.model = sh.BlsModel(context, update="greville")
-
-    def calibrate(self, wrenches, corrections):
-        self.model.fit(wrenches, corrections)
-
-    def predict(self, wrench):
-        return self.model.predict(wrench)
-
-    def update(self, wrenches, corrections):
-        self.model.update(wrenches, corrections)
+# The C++ BLS itself behind the Python protocol, learning by Greville's update as `bls` does.
+WrappedBls = sh.CppBls
 
 
 def attempts_of(out):
