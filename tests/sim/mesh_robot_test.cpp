@@ -336,9 +336,8 @@ TEST_CASE("a URDF whose mesh has a NaN scale or a missing file is refused naming
 
 TEST_CASE("the mesh arm (UR5-like, tool0 re-framed) matches the UR5's DH table for 100 configurations", "[sim][robot][mesh]") {
   sim::World world(sim_test::pegRing({"robot=robots/ur5_mesh.json"}), 1);
-  const double a[6] = {0, -0.425, -0.39225, 0, 0, 0};
-  const double d[6] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
-  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  const sim_test::DhTable ur5 = {{0, -0.425, -0.39225, 0, 0, 0}, {0.089159, 0, 0, 0.10915, 0.09465, 0.0823},
+                                 {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0}};
   common::Random rng(5);
   double worst_m = 0, worst_rad = 0;
   for (int n = 0; n < 100; ++n) {
@@ -346,13 +345,7 @@ TEST_CASE("the mesh arm (UR5-like, tool0 re-framed) matches the UR5's DH table f
     for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-kPi, kPi);
     world.resetJointPositions(q);
     // base_link is the controller's base turned by π (the URDF's `base` frame), placed at yaw 0.
-    Eigen::Isometry3d t(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
-    for (int i = 0; i < 6; ++i) {
-      t.rotate(Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()));
-      t.translate(Eigen::Vector3d(a[i], 0, d[i]));
-      t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-    }
-    const Eigen::Isometry3d expected = t * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()), got = world.flangePose();
+    const Eigen::Isometry3d expected = sim_test::dhFlangePose(ur5, q), got = world.flangePose();
     worst_m = std::max(worst_m, (expected.translation() - got.translation()).norm());
     worst_rad = std::max(worst_rad, Eigen::AngleAxisd(expected.linear().transpose() * got.linear()).angle());
   }

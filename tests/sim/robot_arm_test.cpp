@@ -20,29 +20,12 @@ sim::WorldSpec armWorld(std::vector<std::string> overrides = {}) {
   return sim_test::pegRing(overrides);
 }
 
-// The UR5e's standard DH table as Universal Robots publishes it, typed here independently of the URDF:
-// DH frames 0 (the base, turned by base_yaw_rad) to 6.
-std::vector<Eigen::Isometry3d> dhFrames(const Eigen::VectorXd& q) {
-  const double a[6] = {0, -0.425, -0.3922, 0, 0, 0};
-  const double d[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
-  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // base_yaw_rad
-  std::vector<Eigen::Isometry3d> frames{t};
-  for (int i = 0; i < 6; ++i) {
-    Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
-    link.rotate(Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()));
-    link.translate(Eigen::Vector3d(a[i], 0, d[i]));
-    link.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-    frames.push_back(frames.back() * link);
-  }
-  return frames;
-}
+// The UR5e's standard DH table as Universal Robots publishes it.
+const sim_test::DhTable kUr5e = {{0, -0.425, -0.3922, 0, 0, 0}, {0.1625, 0, 0, 0.1333, 0.0997, 0.0996},
+                                 {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0}};
 
-Eigen::Isometry3d dhForwardKinematics(const Eigen::VectorXd& q) {
-  // The world's flange frame faces away from the tool: DH frame 6 turned by pi about x.
-  return dhFrames(q).back() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX());
-}
+std::vector<Eigen::Isometry3d> dhFrames(const Eigen::VectorXd& q) { return sim_test::dhFrames(kUr5e, q); }
+Eigen::Isometry3d dhForwardKinematics(const Eigen::VectorXd& q) { return sim_test::dhFlangePose(kUr5e, q); }
 
 double maxDrift(sim::World& world, double seconds, const Eigen::Vector3d& from) {
   double drift = 0;

@@ -22,6 +22,32 @@ inline std::vector<std::string> with(std::vector<std::string> a, const std::vect
   return a;
 }
 
+/// A serial arm's standard DH table (metres, radians), typed from the maker's data independently of its URDF.
+struct DhTable {
+  double a_m[6], d_m[6], alpha_rad[6];
+};
+
+/// DH frames 0 (the base, turned by π about z: the robot files' base_yaw_rad, or the URDF's `base` frame) to 6.
+inline std::vector<Eigen::Isometry3d> dhFrames(const DhTable& dh, const Eigen::VectorXd& q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<Eigen::Isometry3d> frames{t};
+  for (int i = 0; i < 6; ++i) {
+    Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
+    link.rotate(Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()));
+    link.translate(Eigen::Vector3d(dh.a_m[i], 0, dh.d_m[i]));
+    link.rotate(Eigen::AngleAxisd(dh.alpha_rad[i], Eigen::Vector3d::UnitX()));
+    frames.push_back(frames.back() * link);
+  }
+  return frames;
+}
+
+/// The world's flange pose the DH table gives: the flange faces away from the tool, DH frame 6 turned by π
+/// about x.
+inline Eigen::Isometry3d dhFlangePose(const DhTable& dh, const Eigen::VectorXd& q) {
+  return dhFrames(dh, q).back() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX());
+}
+
 /// The k-th of eight horizontal directions, turned 0.1 rad off the ring's symmetry axes.
 inline Eigen::Vector2d direction(int k) {
   const double a = k * kPi / 4 + 0.1;
