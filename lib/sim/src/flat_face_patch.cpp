@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "moment_reduction.hpp"
 
 namespace sim::detail {
 namespace {
@@ -42,6 +46,71 @@ bool angularRange(const FaceInSupport& face, const SupportRegion& region, double
   return true;
 }
 
+/// A point's position in the face's (u, v) frame over the face radius.
+struct InFace {
+  double x = 0, y = 0;
+};
+
+/// Replaces a crescent's points by a few of its touching ones (gap ≤ 0) with the same moments of order 0
+/// to 2 in the face's plane (moment_reduction.hpp): the wrench of the touching points, which alone the
+/// solver would use, on about a quarter of the rows. Which points touch is decided on the full set, so a
+/// tipped face still pivots on the crescent's tips. Ray j and ray rays−1−j are mirror images about the
+/// crescent's axis; each touching pair enters as one atom, so a symmetric crescent keeps a symmetric set
+/// (8 points): the solver's partly converged iterates then keep the centre of pressure on the axis, as
+/// the full set's do, where an asymmetric 6-point set pushed it (and a free ring's rocking) sideways.
+void reduceCrescent(Patch& patch, const std::array<InFace, kPatchSlots>& in_face, int rays) {
+  std::array<int, kPatchSlots> at_slot;
+  at_slot.fill(-1);
+  for (int i = 0; i < patch.count; ++i) {
+    const PatchPoint& p = patch.points[static_cast<std::size_t>(i)];
+    if (p.on_face.z() <= 0) at_slot[static_cast<std::size_t>(p.slot)] = i;
+  }
+  std::array<MomentAtom, kPatchSlots> atoms;
+  std::array<int, kPatchSlots> partner;  // per point index: its mirror in the same atom, or −1
+  int n = 0;
+  for (int i = 0; i < patch.count; ++i) {
+    const PatchPoint& p = patch.points[static_cast<std::size_t>(i)];
+    if (p.on_face.z() > 0) continue;
+    const int ray = p.slot / 4;
+    const int mirror_slot = p.slot == kPatchSlots - 1 ? p.slot : 4 * (rays - 1 - ray) + p.slot % 4;
+    const int m = at_slot[static_cast<std::size_t>(mirror_slot)];
+    if (m >= 0 && m < i) continue;  // already in its mirror's atom
+    MomentAtom& atom = atoms[static_cast<std::size_t>(n++)];
+    const InFace& f = in_face[static_cast<std::size_t>(i)];
+    pointMoments(f.x, f.y, atom.moments);
+    atom.weight = p.share;
+    atom.index = i;
+    partner[static_cast<std::size_t>(i)] = m > i ? m : -1;
+    if (m > i) {
+      const PatchPoint& q = patch.points[static_cast<std::size_t>(m)];
+      const InFace& g = in_face[static_cast<std::size_t>(m)];
+      double mq[kMomentCount];
+      pointMoments(g.x, g.y, mq);
+      const double fp = p.share / (p.share + q.share);
+      for (int k = 0; k < kMomentCount; ++k) atom.moments[k] = fp * atom.moments[k] + (1 - fp) * mq[k];
+      atom.weight = p.share + q.share;
+    }
+  }
+  n = reduceToSecondMoments(atoms.data(), n);
+  // Atoms name points by their index in the full set: the kept points are gathered aside, then copied back.
+  std::array<PatchPoint, kPatchSlots> kept;
+  int count = 0;
+  for (int a = 0; a < n; ++a) {
+    const MomentAtom& atom = atoms[static_cast<std::size_t>(a)];
+    const PatchPoint& p = patch.points[static_cast<std::size_t>(atom.index)];
+    const int m = partner[static_cast<std::size_t>(atom.index)];
+    const double q_share = m >= 0 ? patch.points[static_cast<std::size_t>(m)].share : 0.0;
+    const double scale = atom.weight / (p.share + q_share);  // the atom keeps its points' ratio
+    kept[static_cast<std::size_t>(count++)] = {p.on_face, p.share * scale, p.slot};
+    if (m >= 0) {
+      const PatchPoint& q = patch.points[static_cast<std::size_t>(m)];
+      kept[static_cast<std::size_t>(count++)] = {q.on_face, q_share * scale, q.slot};
+    }
+  }
+  std::copy(kept.begin(), kept.begin() + count, patch.points.begin());
+  patch.count = count;
+}
+
 }  // namespace
 
 FaceInSupport FaceInSupport::ofCylinder(const btTransform& tool_in_support, double half_height_m, double radius_m) {
@@ -59,7 +128,7 @@ double FaceInSupport::lowestZ() const {
   return centre.z() - radius_m * std::sqrt(std::max(0.0, 1.0 - axis.z() * axis.z()));
 }
 
-bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out) {
+bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out, bool reduce_crescent) {
   out.count = 0;
   const double lowest = face.lowestZ();
   if (face.axis.z() < kPatchMaxTiltCos || lowest < -kPatchMaxDepthM) return false;
@@ -70,13 +139,16 @@ bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& ou
   const double dphi = span / rays, r = face.radius_m;
   const double cx = face.centre.x(), cy = face.centre.y(), C = cx * cx + cy * cy;
   double total_area = 0, centre_weight = 0;
-  auto add = [&out](const btVector3& p, double weight, int slot) {
+  std::array<InFace, kPatchSlots> in_face;  // for the reduction
+  auto add = [&](const btVector3& p, double weight, int slot, double cos_phi, double sin_phi, double rho) {
     if (weight <= 0) return;
+    in_face[static_cast<std::size_t>(out.count)] = {rho * cos_phi / r, rho * sin_phi / r};
     out.points[static_cast<std::size_t>(out.count++)] = {p, weight, slot};
   };
   for (int j = 0; j < rays; ++j) {
     const double phi = start + (j + 0.5) * dphi;
-    const btVector3 e = std::cos(phi) * face.u + std::sin(phi) * face.v;
+    const double cos_phi = std::cos(phi), sin_phi = std::sin(phi);
+    const btVector3 e = cos_phi * face.u + sin_phi * face.v;
     const double A = e.x() * e.x() + e.y() * e.y(), B = cx * e.x() + cy * e.y();
     // The ray's part inside the outer circle, then minus the hole.
     double lo = 0, hi = r, s1 = 0, s2 = 0;
@@ -99,13 +171,14 @@ bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& ou
       const double centroid = 2.0 * (b * b * b - a * a * a) / (3.0 * (b * b - a * a));
       const double w_b = area * (centroid - a) / (b - a);
       total_area += area;
-      add(face.centre + b * e, w_b, 4 * j + 2 * s + 1);
+      add(face.centre + b * e, w_b, 4 * j + 2 * s + 1, cos_phi, sin_phi, b);
       if (a <= 1e-12) centre_weight += area - w_b;  // every ray's inner end is the face centre
-      else add(face.centre + a * e, area - w_b, 4 * j + 2 * s);
+      else add(face.centre + a * e, area - w_b, 4 * j + 2 * s, cos_phi, sin_phi, a);
     }
   }
-  add(face.centre, centre_weight, kPatchSlots - 1);
+  add(face.centre, centre_weight, kPatchSlots - 1, 1, 0, 0);
   for (int i = 0; i < out.count; ++i) out.points[static_cast<std::size_t>(i)].share /= total_area;
+  if (reduce_crescent && rays == kPatchRays) reduceCrescent(out, in_face, rays);
   return true;
 }
 

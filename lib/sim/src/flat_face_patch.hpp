@@ -65,7 +65,7 @@ struct Patch {
 /// The patch of `face` on `region` (all points of the overlap, touching or not). True when the patch
 /// regime applies: the face is within `max_tilt_cos` of parallel to the support and no part of it is
 /// deeper than `max_depth_m` below the plane; otherwise the caller runs its general narrow phase.
-bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out);
+bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out, bool reduce_crescent = false);
 
 /// Thresholds of the patch regime: the face must be within 2° of the support plane and its lowest point
 /// above −0.25 mm (a landed peg presses ≤ 0.1 mm in; a peg in the hole is far below).

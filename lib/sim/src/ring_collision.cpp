@@ -121,7 +121,7 @@ class RingCollisionAlgorithm : public btActivatingCollisionAlgorithm {
       const btTransform top_world = ring->getWorldTransform() * options_.top.in_compound;
       const FaceInSupport face =
           FaceInSupport::ofCylinder(top_world.inverseTimes(tool->getWorldTransform()), half_height_, radius_);
-      if (facePatch(face, options_.top.region, patch_->patch)) {
+      if (facePatch(face, options_.top.region, patch_->patch, options_.top.reduce_crescent)) {
         for (int i = 0; i < children_.size(); ++i) release(i);
         patch_->manifolds.write(*m_dispatcher, tool->getCollisionObject(), ring->getCollisionObject(), top_world,
                                 patch_->patch);

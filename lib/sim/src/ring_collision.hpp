@@ -45,6 +45,9 @@ std::vector<ChildPrism> childPrisms(const btCompoundShape& compound);
 struct RingTop {
   btTransform in_compound = btTransform::getIdentity();
   SupportRegion region;
+  /// Carry a crescent on the few points with its moments (flat_face_patch.hpp): exact for contact laws
+  /// affine in the gap (linear; rigid's stiff spring), not for Hunt–Crossley's depth^n.
+  bool reduce_crescent = true;
 };
 
 struct RingCollisionOptions {
