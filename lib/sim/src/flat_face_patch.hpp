@@ -22,6 +22,11 @@
 // Each point's share of the patch is its weight over the region's total area: the contact law gives it
 // that share of the material's spring and damper, so the patch as a whole obeys the same force law as a
 // single point contact (tests/sim/contact_model_test.cpp), whatever its size.
+// A crescent's touching points (up to 32, each with a normal and two friction rows: 76 % of a landed
+// step was the solver) are then replaced by a few of them with the same moments of order 0 to 2 in the
+// face plane (moment_reduction.hpp): under a law affine in the gap the patch's wrench and the solved
+// impulses depend on nothing else, so the solver gets 8 points (4 mirror pairs) where it had 32; with 100
+// iterations the landed centre of pressure of both agrees to 2 µm.
 #include <btBulletCollisionCommon.h>
 
 #include <array>
@@ -62,7 +67,8 @@ struct Patch {
   int count = 0;
 };
 
-/// The patch of `face` on `region` (all points of the overlap, touching or not). True when the patch
+/// The patch of `face` on `region` (all points of the overlap, touching or not; with `reduce_crescent`, a
+/// crescent's touching points reduced to their moments, the others dropped). True when the patch
 /// regime applies: the face is within `max_tilt_cos` of parallel to the support and no part of it is
 /// deeper than `max_depth_m` below the plane; otherwise the caller runs its general narrow phase.
 bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out, bool reduce_crescent = false);
