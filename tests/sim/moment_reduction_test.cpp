@@ -93,3 +93,32 @@ TEST_CASE("moment reduction of mirror pairs keeps at most 4 pairs", "[sim][flat_
       CHECK(got[static_cast<std::size_t>(k)] == Approx(expected[static_cast<std::size_t>(k)]).margin(1e-9));
   }
 }
+
+TEST_CASE("a kept set takes the weights of moved moments, and refuses moments outside its cone", "[sim][flat_face]") {
+  // The hysteresis of the crescent's reduction (flat_face_patch.cpp): last step's atoms get new weights when
+  // they can carry the new moments with positive weights, else the set is reduced afresh.
+  MrStream rng{3};
+  std::vector<MomentAtom> atoms;
+  for (int i = 0; i < 20; ++i) atoms.push_back(mrPoint(2 * rng.next() - 1, 2 * rng.next() - 1, rng.next() + 0.1, i));
+  const int kept = sim::detail::reduceToSecondMoments(atoms.data(), 20);
+  REQUIRE(kept == kMomentCount);
+  // Moments of the same atoms with weights 1 % off: carried again, with those weights.
+  double target[kMomentCount] = {};
+  std::vector<double> moved;
+  for (int a = 0; a < kept; ++a) {
+    moved.push_back(atoms[static_cast<std::size_t>(a)].weight * (1 + 0.01 * (a % 3 - 1)));
+    for (int k = 0; k < kMomentCount; ++k) target[k] += moved.back() * atoms[static_cast<std::size_t>(a)].moments[k];
+  }
+  std::vector<MomentAtom> again(atoms.begin(), atoms.begin() + kept);
+  REQUIRE(sim::detail::weightsForMoments(again.data(), kept, target));
+  for (int a = 0; a < kept; ++a) CHECK(again[static_cast<std::size_t>(a)].weight == Approx(moved[static_cast<std::size_t>(a)]).epsilon(1e-9));
+  // One weight negative: refused, the weights untouched.
+  for (int k = 0; k < kMomentCount; ++k) target[k] -= 2 * moved[0] * atoms[0].moments[k];
+  std::vector<MomentAtom> refused(atoms.begin(), atoms.begin() + kept);
+  CHECK_FALSE(sim::detail::weightsForMoments(refused.data(), kept, target));
+  for (int a = 0; a < kept; ++a) CHECK(refused[static_cast<std::size_t>(a)].weight == atoms[static_cast<std::size_t>(a)].weight);
+  // Moments off the atoms' span (4 atoms cannot carry 6 arbitrary moments): refused.
+  double off_span[kMomentCount] = {1, 0.1, -0.2, 0.5, 0.05, 0.3};
+  std::vector<MomentAtom> four(atoms.begin(), atoms.begin() + 4);
+  CHECK_FALSE(sim::detail::weightsForMoments(four.data(), 4, off_span));
+}

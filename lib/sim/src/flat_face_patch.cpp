@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "moment_reduction.hpp"
 
@@ -51,6 +49,38 @@ struct InFace {
   double x = 0, y = 0;
 };
 
+/// The kept atoms, in atoms[0, result): last step's selection when its atoms are all still there and carry
+/// the new moments with positive weights (moment_reduction.hpp), else a fresh reduction, remembered.
+int reuseOrReduce(Patch& patch, std::array<MomentAtom, kPatchSlots>& atoms, int n, int previous_count) {
+  const int k = previous_count;
+  if (k > 0) {
+    std::array<MomentAtom, kMomentCount> chosen;
+    int found = 0;
+    for (int c = 0; c < k; ++c)
+      for (int a = 0; a < n; ++a)
+        if (patch.points[static_cast<std::size_t>(atoms[static_cast<std::size_t>(a)].index)].slot ==
+            patch.reduced_slots[static_cast<std::size_t>(c)]) {
+          chosen[static_cast<std::size_t>(found++)] = atoms[static_cast<std::size_t>(a)];
+          break;
+        }
+    double target[kMomentCount] = {};
+    for (int a = 0; a < n; ++a)
+      for (int m = 0; m < kMomentCount; ++m)
+        target[m] += atoms[static_cast<std::size_t>(a)].weight * atoms[static_cast<std::size_t>(a)].moments[m];
+    if (found == k && weightsForMoments(chosen.data(), k, target)) {
+      std::copy(chosen.begin(), chosen.begin() + k, atoms.begin());
+      patch.reduced_count = k;  // the same slots
+      return k;
+    }
+  }
+  n = reduceToSecondMoments(atoms.data(), n);
+  patch.reduced_count = n;
+  for (int a = 0; a < n; ++a)
+    patch.reduced_slots[static_cast<std::size_t>(a)] =
+        patch.points[static_cast<std::size_t>(atoms[static_cast<std::size_t>(a)].index)].slot;
+  return n;
+}
+
 /// Replaces a crescent's points by a few of its touching ones (gap ≤ 0) with the same moments of order 0
 /// to 2 in the face's plane (moment_reduction.hpp): the wrench of the touching points, which alone the
 /// solver would use, on about a quarter of the rows. Which points touch is decided on the full set, so a
@@ -58,7 +88,7 @@ struct InFace {
 /// crescent's axis; each touching pair enters as one atom, so a symmetric crescent keeps a symmetric set
 /// (8 points): the solver's partly converged iterates then keep the centre of pressure on the axis, as
 /// the full set's do, where an asymmetric 6-point set pushed it (and a free ring's rocking) sideways.
-void reduceCrescent(Patch& patch, const std::array<InFace, kPatchSlots>& in_face, int rays) {
+void reduceCrescent(Patch& patch, const std::array<InFace, kPatchSlots>& in_face, int rays, int previous_count) {
   std::array<int, kPatchSlots> at_slot;
   at_slot.fill(-1);
   for (int i = 0; i < patch.count; ++i) {
@@ -91,7 +121,7 @@ void reduceCrescent(Patch& patch, const std::array<InFace, kPatchSlots>& in_face
       atom.weight = p.share + q.share;
     }
   }
-  n = reduceToSecondMoments(atoms.data(), n);
+  n = reuseOrReduce(patch, atoms, n, previous_count);
   // Atoms name points by their index in the full set: the kept points are gathered aside, then copied back.
   std::array<PatchPoint, kPatchSlots> kept;
   int count = 0;
@@ -131,6 +161,8 @@ double FaceInSupport::lowestZ() const {
 bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& out, bool reduce_crescent) {
   out.count = 0;
   const double lowest = face.lowestZ();
+  const int previous_count = out.reduced_count;  // last step's selection, for a crescent's reduction below
+  out.reduced_count = 0;
   if (face.axis.z() < kPatchMaxTiltCos || lowest < -kPatchMaxDepthM) return false;
   double start = 0, span = 0;
   if (lowest > 0 || !angularRange(face, region, start, span)) return true;  // no contact possible
@@ -178,7 +210,7 @@ bool facePatch(const FaceInSupport& face, const SupportRegion& region, Patch& ou
   }
   add(face.centre, centre_weight, kPatchSlots - 1, 1, 0, 0);
   for (int i = 0; i < out.count; ++i) out.points[static_cast<std::size_t>(i)].share /= total_area;
-  if (reduce_crescent && rays == kPatchRays) reduceCrescent(out, in_face, rays);
+  if (reduce_crescent && rays == kPatchRays) reduceCrescent(out, in_face, rays, previous_count);
   return true;
 }
 

@@ -65,6 +65,11 @@ struct PatchPoint {
 struct Patch {
   std::array<PatchPoint, kPatchSlots> points;
   int count = 0;
+  /// The slots that lead the atoms a crescent's last reduction kept: the next step reuses them while they
+  /// still carry its moments with positive weights, so the set (and the solver's rows) changes only when a
+  /// weight reaches zero, not when rounding flips a choice of the reduction.
+  std::array<int, 6> reduced_slots{};
+  int reduced_count = 0;
 };
 
 /// The patch of `face` on `region` (all points of the overlap, touching or not; with `reduce_crescent`, a

@@ -93,4 +93,44 @@ int reduceToSecondMoments(MomentAtom* atoms, int n) {
   return count;
 }
 
+bool weightsForMoments(MomentAtom* atoms, int k, const double target[kMomentCount]) {
+  // Normal equations G w = b with G = Φᵀ Φ (k x k), b = Φᵀ target; Gaussian elimination with partial pivoting.
+  double g[kMomentCount][kMomentCount + 1];
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      double sum = 0;
+      for (int m = 0; m < kMomentCount; ++m) sum += atoms[i].moments[m] * atoms[j].moments[m];
+      g[i][j] = sum;
+    }
+    double rhs = 0;
+    for (int m = 0; m < kMomentCount; ++m) rhs += atoms[i].moments[m] * target[m];
+    g[i][k] = rhs;
+  }
+  for (int c = 0; c < k; ++c) {
+    int best = c;
+    for (int i = c + 1; i < k; ++i)
+      if (std::abs(g[i][c]) > std::abs(g[best][c])) best = i;
+    if (std::abs(g[best][c]) <= 1e-12) return false;  // the set is (nearly) dependent: reduce afresh
+    for (int j = 0; j <= k; ++j) std::swap(g[c][j], g[best][j]);
+    for (int i = c + 1; i < k; ++i) {
+      const double f = g[i][c] / g[c][c];
+      for (int j = c; j <= k; ++j) g[i][j] -= f * g[c][j];
+    }
+  }
+  double w[kMomentCount];
+  for (int i = k - 1; i >= 0; --i) {
+    double sum = g[i][k];
+    for (int j = i + 1; j < k; ++j) sum -= g[i][j] * w[j];
+    w[i] = sum / g[i][i];
+    if (!(w[i] > 0)) return false;
+  }
+  for (int m = 0; m < kMomentCount; ++m) {
+    double sum = 0;
+    for (int i = 0; i < k; ++i) sum += w[i] * atoms[i].moments[m];
+    if (std::abs(sum - target[m]) > kMomentTolerance * target[0]) return false;
+  }
+  for (int i = 0; i < k; ++i) atoms[i].weight = w[i];
+  return true;
+}
+
 }  // namespace sim::detail

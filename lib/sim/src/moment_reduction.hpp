@@ -32,4 +32,13 @@ void pointMoments(double x, double y, double out[kMomentCount]);
 /// Reduces atoms[0, n) in place; returns the number kept, in their order of entry, with their new weights.
 int reduceToSecondMoments(MomentAtom* atoms, int n);
 
+/// Gives atoms[0, k) (k ≤ 6) the weights whose moments are `target` (least squares). True when the weights
+/// are all positive and the moments match within kMomentTolerance of target[0], the total weight; false
+/// leaves the atoms as they were.
+bool weightsForMoments(MomentAtom* atoms, int k, const double target[kMomentCount]);
+
+/// The moments a reused set may miss, relative to the total weight (a mirror pair off by a face tilt of
+/// 1e-3 rad misses about 1e-7).
+constexpr double kMomentTolerance = 1e-6;
+
 }  // namespace sim::detail
