@@ -25,9 +25,10 @@
 
 namespace {
 
-sim::WorldSpec pegRing(int pieces) {
+sim::WorldSpec pegRing(int pieces, bool reduce_crescent = false) {
   return sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json",
-                            {"ring.pieces=" + std::to_string(pieces)});
+                            {"ring.pieces=" + std::to_string(pieces),
+                             std::string("contact.reduce_crescent=") + (reduce_crescent ? "true" : "false")});
 }
 
 double seriesOf(double a, double b) { return a * b / (a + b); }
@@ -181,8 +182,9 @@ void BM_MujocoPegPressed(benchmark::State& state) {
   state.counters["tip_z_mm"] = 1e3 * (s.data->xpos[3 * s.peg + 2] - w.tool.length_m);
 }
 
+// A fourth argument 1 carries a landed crescent on its moments (contact.reduce_crescent).
 void BM_OursPegPressed(benchmark::State& state) {
-  sim::World world(pegRing(static_cast<int>(state.range(2))), 1);
+  sim::World world(pegRing(static_cast<int>(state.range(2)), state.range(3) != 0), 1);
   bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
   for (auto _ : state) world.step();
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -196,5 +198,12 @@ void BM_OursPegPressed(benchmark::State& state) {
 }  // namespace
 
 // Interleaved per case so that both see the same machine load.
-BENCHMARK(BM_OursPegPressed)->Args({3000, 6, 64})->Args({500, 6, 64})->Args({3000, 6, 32})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OursPegPressed)
+    ->Args({3000, 6, 64, 0})
+    ->Args({3000, 6, 64, 1})
+    ->Args({500, 6, 64, 0})
+    ->Args({500, 6, 64, 1})
+    ->Args({3000, 6, 32, 0})
+    ->Args({3000, 6, 32, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MujocoPegPressed)->Args({3000, 6, 64})->Args({500, 6, 64})->Args({3000, 6, 32})->Unit(benchmark::kMicrosecond);

@@ -83,3 +83,28 @@ TEST_CASE("flat peg landed on the ring: centre of pressure between chord and cre
 TEST_CASE("flat peg landed on the ring with a soft wrist: centre of pressure towards the chord", "[sim][flat_face]") {
   checkCentreOfPressure(sim_test::pegRing({"impedance.stiffness_nm_per_rad=[20,20,20]"}), 5.0);
 }
+
+TEST_CASE("the crescent reduced to its moments keeps the centre of pressure (contact.reduce_crescent)",
+          "[sim][flat_face][reduce]") {
+  // The same bounds as the full patch's: between chord and centroid, in the offset's direction.
+  for (const char* model : {"linear", "rigid"}) {
+    DYNAMIC_SECTION(model) {
+      checkCentreOfPressure(sim_test::pegRing({std::string("contact.model=") + model, "contact.reduce_crescent=true"}),
+                            std::string(model) == "rigid" ? 30.0 : 5.0);
+    }
+  }
+  // Exactness: solved to convergence, the reduced and the full patch carry the same wrench, so the same
+  // landed centre of pressure; at the committed 10 iterations they differ by the free ring's unconverged solve.
+  for (const double d : {0.0015, 0.003, 0.005}) {
+    const Eigen::Vector2d offset(d * std::cos(0.7), d * std::sin(0.7));
+    const auto full = sim_test::guardedPress(sim_test::pegRing({"solver.iterations=400"}), offset);
+    const auto reduced =
+        sim_test::guardedPress(sim_test::pegRing({"solver.iterations=400", "contact.reduce_crescent=true"}), offset);
+    REQUIRE_FALSE(full.inserted);
+    REQUIRE_FALSE(reduced.inserted);
+    const double length_m = sim_test::pegRing().tool.length_m;
+    const Eigen::Vector2d a = centreOfPressure(full.wrench, -length_m), b = centreOfPressure(reduced.wrench, -length_m);
+    INFO("d " << d * 1e3 << " mm: full " << a.transpose() * 1e3 << " mm, reduced " << b.transpose() * 1e3 << " mm");
+    CHECK((a - b).norm() < 20e-6);
+  }
+}

@@ -60,10 +60,10 @@ const std::vector<double> kLandedOffsets = {0.0012, 0.0015, 0.002, 0.003, 0.004,
 TEST_CASE("flat peg end separates inserted from landed wrenches at the task press force", "[sim][peg_end]") {
   // The detection margin of the success test |w − w_centre| < h2: every landed press from 1.2 to 10 mm
   // is farther from the centre calibration than every inserted one, by more than 1.5 N (linear,
-  // Hunt-Crossley) and 0.4 N (rigid). The landed distance falls with d (measured, linear: 5.2 N at
-  // 1.2 mm, 3.8 N at 5 mm, 2.8 N at 10 mm; inserted < 1e-11 N): the crescent grows towards the axis. The
+  // Hunt-Crossley) and 0.4 N (rigid). The landed distance falls with d (measured, linear: 5.0 N at
+  // 1.2 mm, 2.9 N at 5 mm, 2.0 N at 10 mm; inserted < 1e-11 N): the crescent grows towards the axis. The
   // rigid model's stiff patch lets the peg pivot on the chord, which passes behind the axis beyond
-  // d = sqrt(R_h² − r_p²) = 6.2 mm: 0.41 N at 10 mm.
+  // d = sqrt(R_h² − r_p²) = 6.2 mm: 0.52 N at 10 mm.
   for (const char* model : {"linear", "rigid", "hunt_crossley"}) {
     const Sweep s = sweep(sim_test::pegRing({std::string("contact.model=") + model}), kLandedOffsets);
     std::ostringstream by_offset;

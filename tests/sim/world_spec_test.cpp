@@ -42,6 +42,9 @@ TEST_CASE("overrides reach nested keys", "[sim][spec]") {
 TEST_CASE("bad world input is rejected with the key path", "[sim][spec]") {
   CHECK_THAT(errorOf({"ring.inner_diamter_m=0.04"}), Catch::Contains("ring.inner_diamter_m"));
   CHECK_THAT(errorOf({"contact.model=soft"}), Catch::Contains("contact.model"));
+  CHECK_THAT(errorOf({"contact.model=hunt_crossley", "contact.reduce_crescent=true"}),
+             Catch::Contains("contact.reduce_crescent"));
+  CHECK_THAT(errorOf({"contact.model=rigid", "contact.reduce_crescent=true"}), Catch::Equals(""));
   CHECK_THAT(errorOf({"contact.margin_m=0.04"}), Catch::Contains("contact.margin_m"));
   CHECK_THAT(errorOf({"ring.pieces=8"}), Catch::Contains("ring.pieces"));
   CHECK_THAT(errorOf({"ring.outer_diameter_m=0.03"}), Catch::Contains("ring.outer_diameter_m"));

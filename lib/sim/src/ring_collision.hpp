@@ -47,7 +47,7 @@ struct RingTop {
   SupportRegion region;
   /// Carry a crescent on the few points with its moments (flat_face_patch.hpp): exact for contact laws
   /// affine in the gap (linear; rigid's stiff spring), not for Hunt–Crossley's depth^n.
-  bool reduce_crescent = true;
+  bool reduce_crescent = false;
 };
 
 struct RingCollisionOptions {

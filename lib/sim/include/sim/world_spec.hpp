@@ -48,6 +48,10 @@ struct ContactSpec {
   /// Tool–ring narrow phase: run GJK only on the ring pieces the tool can reach (separating-plane
   /// tests, see lib/sim/README.md); false = Bullet's bounding-box compound algorithm.
   bool prune_ring_pieces = true;
+  /// A landed peg's crescent on the ring carried by at most 8 of its points with the crescent's area moments of
+  /// order 0-2 (lib/sim/README.md): the same wrench for the linear and rigid laws at a quarter of the solver
+  /// rows. Off by default until the committed results are regenerated with it; not for `hunt_crossley`.
+  bool reduce_crescent = false;
 };
 
 struct TableSpec {
