@@ -37,8 +37,9 @@ StrokeRun runFlatStroke(double set_force_n, const Eigen::Vector2d& from, const E
   setup.skill1 = &s1;
   setup.skill2 = &s2;
   setup.skill3 = &s3;
+  setup.pad_yaw_rad = padYawFor(setup.frame, world);
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-  start.linear() = Eigen::AngleAxisd(setup.frame.padYaw_rad(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  start.linear() = Eigen::AngleAxisd(setup.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   start.translation() = Eigen::Vector3d(from.x(), from.y(), 0.02) - world.flangeToToolTip().translation();
   world.resetFlange(start);
   WipingController controller(setup, world);

@@ -113,7 +113,8 @@ WipingRunResult runWipingTrial(const WipingSpec& spec, std::uint64_t seed, const
 
   // The pad starts across the sweep, where the world puts the flange.
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-  start.linear() = Eigen::AngleAxisd(setup.frame.padYaw_rad(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  setup.pad_yaw_rad = padYawFor(setup.frame, world);
+  start.linear() = Eigen::AngleAxisd(setup.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   start.translation() = world_spec.flange.start_position_m;
   world.resetFlange(start);
 

@@ -34,6 +34,25 @@ double WipingStats::disturbedForceRmsError_n() const {
              : 0.0;
 }
 
+double padYawFor(const SweepFrame& frame, const sim::World& world) {
+  const double yaw = frame.padYaw_rad();
+  const sim::ArmChain chain = world.armChain();
+  const auto& robot = world.spec().robot;
+  if (!robot || chain.joints.empty() || robot->home_joint_positions_rad.empty()) return yaw;
+  const std::vector<double>& home = robot->home_joint_positions_rad;
+  std::vector<Eigen::Isometry3d> links;
+  sim::armLinkPoses(chain, Eigen::Map<const Eigen::VectorXd>(home.data(), static_cast<Eigen::Index>(home.size())), links);
+  // The flange's x axis in the table plane at home, and the pad's flange x axis for `yaw` (the flange turns with
+  // the pad about z).
+  const Eigen::Matrix3d flange_at_home = links.back().linear();
+  const Eigen::Matrix3d pad_to_flange = world.flangeToToolTip().linear().transpose();
+  const Eigen::Vector3d home_x = flange_at_home.col(0);
+  const Eigen::Vector3d pad_x =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pad_to_flange).col(0);
+  const double pi = 3.14159265358979323846;
+  return home_x.head<2>().dot(pad_x.head<2>()) >= 0 ? yaw : (yaw > 0 ? yaw - pi : yaw + pi);
+}
+
 double normalForce_n(const Eigen::Isometry3d& sensor_pose, const sim::Wrench& sensor_wrench) {
   return (sensor_pose.linear() * sensor_wrench.head<3>()).z();
 }
@@ -67,7 +86,7 @@ struct WipingController::Stroke {
 
 WipingController::WipingController(const WipingSetup& setup, sim::World& world)
     : setup_(setup), world_(&world) {
-  pad_rotation_ = Eigen::AngleAxisd(setup_.frame.padYaw_rad(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pad_rotation_ = Eigen::AngleAxisd(setup_.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   hold_pad_m_ = padPosition_m();
   stats_.recoveries.reserve(64);
 }

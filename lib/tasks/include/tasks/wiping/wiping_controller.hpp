@@ -58,10 +58,19 @@ struct WipingSetup {
   RecoverySpec recovery;
   SweepFrame frame;
   SceneGeometry scene;
+  double pad_yaw_rad = 0;  ///< the pad's yaw for the whole run (padYawFor)
   const dmp::SkillSpec* skill1 = nullptr;
   const dmp::SkillSpec* skill2 = nullptr;
   const dmp::SkillSpec* skill3 = nullptr;
 };
+
+/// The pad's yaw for a run: the frame's (long side across the sweep), or on an arm, of that yaw and the yaw a
+/// half turn away (the pad is symmetric about its centre, so both wipe alike), the one whose flange x axis lies
+/// nearer the arm's at its home posture. An arm's last joint turns the flange about the table normal within a
+/// finite range (arm7: ±2.9 rad around its home 0); the far choice starts it near an end and the sweep's turn
+/// of the base joint then drives it into its limit (the rotated sweep on arm7: 2.3 rad at the start, 2.9 at
+/// y = +0.2 m).
+double padYawFor(const SweepFrame& frame, const sim::World& world);
 
 /// The normal force (N) on the pad read from a wrench in the sensor (flange) frame: the component of
 /// the force along world +z, which is what the table pushes back with.
