@@ -173,6 +173,10 @@ struct RobotSpec {
   /// sensor's wrench fed back; needs a prompt 1 kHz loop); false: Jacobian-transpose impedance, the arm's own
   /// Cartesian inertia at the tool.
   bool inertia_shaping = false;
+  /// Operational-space law only: a control period whose task torque must be scaled below this fraction to fit
+  /// the joints' effort limits uses the Jacobian-transpose law instead (0: never). Near a wrist singularity the
+  /// rotation rows of Λ grow without bound and the scaled torque would leave the arm coasting.
+  double transpose_below_torque_scale = 0;
   std::string material;               ///< of the link colliders; empty: the tool's
   /// The URDF's chain, read once when the spec is parsed and shared by every World built from it (a run
   /// builds one per trial). Not a file key; null in a spec made in code: the World then reads `urdf`.

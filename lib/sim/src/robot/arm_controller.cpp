@@ -37,6 +37,7 @@ ArmController::ArmController(const KdlModel& model, const UrdfChain& chain, cons
       k_null_(robot.null_space_stiffness_nm_per_rad),
       d_null_(robot.null_space_damping_nm_s_per_rad),
       shaping_(robot.inertia_shaping),
+      transpose_below_scale_(robot.transpose_below_torque_scale),
       desired_(desired),
       joint_ldlt_(model.dof()) {
   const int n = model.dof();
@@ -148,6 +149,7 @@ void ArmController::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
   const Eigen::AngleAxisd rot_error(rd * pose.linear().transpose());
   e.tail<3>() = rot_error.angle() * rot_error.axis();
 
+  bool transpose = !shaping_;
   if (shaping_) {
     flange_rotation_ = pose.linear();
     taskInertia();
@@ -197,8 +199,12 @@ void ArmController::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
       const double room = std::max(0.0, effort_[i] - std::abs(damp_[i]));
       if (std::abs(bqd_[i]) > room) scale = std::min(scale, room / std::abs(bqd_[i]));
     }
-    tau = damp_ + scale * bqd_;
-  } else {
+    if (scale < transpose_below_scale_)
+      transpose = true;  // see arm_controller.hpp: the transpose law below, for this period
+    else
+      tau = damp_ + scale * bqd_;
+  }
+  if (transpose) {
     Eigen::Matrix<double, 6, 6> k = Eigen::Matrix<double, 6, 6>::Zero(), d = k;
     k.topLeftCorner<3, 3>() = rd * impedance_.stiffness_n_per_m.asDiagonal() * rd.transpose();
     k.bottomRightCorner<3, 3>() = rd * impedance_.stiffness_nm_per_rad.asDiagonal() * rd.transpose();

@@ -26,6 +26,11 @@
 // D_n q̇), B = Jᵀ D J taken implicitly over h (an explicit Jᵀ D J q̇ blows up on the wrist's small inertia), N = I − Jᵀ
 // J⁺ᵀ with the damped least-squares J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹. The tool then carries the arm's Λ into every contact.
 //
+// Fallback (robot key transpose_below_torque_scale s_min > 0): when the operational-space torque would have to be
+// scaled below s_min, the period uses the Jacobian-transpose law. Near a wrist singularity (arm7 folded close to
+// its base, joint 6 near π) Λ's rotation rows reach thousands of times Λ_d, the whole task torque is scaled to a
+// few percent, and the arm, held by gravity compensation alone, coasts into the table; the transpose law needs no Λ.
+//
 // τ is clipped to the joints' effort limits. A new τ is computed every 1/controller_rate_hz and held in
 // between (zero-order hold); with latency n it is applied n physics steps after its measurement.
 #include <Eigen/Cholesky>
@@ -79,6 +84,7 @@ class ArmController {
   double lambda_;
   double k_null_, d_null_;
   bool shaping_;
+  double transpose_below_scale_;
   DesiredInertia desired_;
   Eigen::VectorXd home_, effort_;
   // Scratch, sized once: no allocation per step.

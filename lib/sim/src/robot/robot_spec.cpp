@@ -40,6 +40,7 @@ RobotSpec parseObject(const common::JsonReader& r) {
   s.singularity_damping_m = r.inRange("singularity_damping_m", 0.0, 1.0, s.singularity_damping_m);
   s.material = r.string("material", s.material);
   s.inertia_shaping = r.boolean("inertia_shaping", s.inertia_shaping);
+  s.transpose_below_torque_scale = r.inRange("transpose_below_torque_scale", 0.0, 1.0, s.transpose_below_torque_scale);
   r.finish();
   s.chain = std::make_shared<const UrdfChain>(loadUrdfChain(s.urdf, chainOptions(s)));
   return s;
