@@ -2,7 +2,7 @@ set terminal pngcairo size 1650,560 font 'Sans,10'
 set output 'results/wiping_arm/nominal/plots/path-wiping_nominal_arm-seed1.png'
 set datafile separator ','
 col(s, d) = d > 0 ? 0xd62728 : (s == 1 ? 0x8c8c8c : (s == 2 ? 0xe6b000 : (s == 3 ? 0x1f5fbf : 0x2b2b2b)))
-set multiplot layout 1,3 title 'wiping_nominal_arm (seed 1): table clean, 3 strokes, 0 recoveries' noenhanced
+set multiplot layout 1,3 title 'wiping_nominal_arm (seed 1): table clean, 4 strokes, 0 recoveries' noenhanced
 set key top left
 set title '(a) pad path: skill 1 grey, skill 2 yellow, skill 3 blue, disturbance red'
 set xlabel 'x (m)'
