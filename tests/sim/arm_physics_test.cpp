@@ -80,6 +80,46 @@ TEST_CASE("the stiffness a contact sees at the arm's tool is the commanded one w
   }
 }
 
+TEST_CASE("the tilt stiffness a contact sees at the arm's tool is the commanded one within 10 percent (rx, ry)",
+          "[sim][robot][stiffness]") {
+  // The tool's torque goes through the wrist sensor, which is what the law shapes (a load on the links above it
+  // would meet the arm's own inertia ratio instead). The set point turns the peg 30 mrad about a horizontal axis
+  // through the flange, and its tip, 77 mm below, meets the clamped ring's wall past the 1 mm clearance. Not rz:
+  // no contact here holds a twist (a flat face on the table is one analytic patch without torsional friction,
+  // the peg is round, and a box's side rolling on the ring's wall gave under 0.03 N m for 5 mrad).
+  for (const std::string robot : {"cobot6", "arm7"}) {
+    for (int axis = 0; axis < 2; ++axis) {
+      sim::World world(onArm(robot, {"ring.clamped=true"}), 1);
+      const Eigen::Vector3d ring = world.groundTruth().pose("ring").translation();
+      Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
+      flange.translation() =
+          Eigen::Vector3d(ring.x(), ring.y(), world.spec().table.top_z_m + 0.003) - world.flangeToToolTip().translation();
+      world.resetFlange(flange);
+      Eigen::Isometry3d target = flange;
+      target.linear() = Eigen::AngleAxisd(0.03, Eigen::Vector3d::Unit(axis)).toRotationMatrix() * flange.linear();
+      world.commandFlangePose(target);
+      sim_test::run(world, 1.0);
+      Eigen::Vector3d torque = Eigen::Vector3d::Zero(), error = Eigen::Vector3d::Zero();
+      const int samples = 200;
+      for (int i = 0; i < samples; ++i) {
+        world.step();
+        torque += rotateToWorld(world, world.trueSensorWrench().tail<3>());
+        // The controller's rotation error: the axis-angle of target * pose^T, world axes.
+        const Eigen::AngleAxisd e(target.linear() * world.flangePose().linear().transpose());
+        error += e.angle() * e.axis();
+      }
+      torque /= samples;
+      error /= samples;
+      // The contact holds the tool off the set point: K_rot e = -(the torque the tool puts on the flange).
+      const double seen = -torque[axis] / error[axis], commanded = world.spec().impedance.stiffness_nm_per_rad[axis];
+      INFO(robot << " rotation axis " << axis << ": torque " << torque.transpose() << " N m, error " << error.transpose()
+                 << " rad, stiffness seen " << seen << " N m/rad");
+      CHECK(std::abs(torque[axis]) > 0.1);
+      CHECK(seen == Approx(commanded).epsilon(0.10));
+    }
+  }
+}
+
 TEST_CASE("ten seconds of contact at the 1 ms step: the arms' joint speeds do not grow", "[sim][robot][stability]") {
   for (const std::string robot : {"cobot6", "arm7"}) {
     for (const bool shaping : {true, false}) {
