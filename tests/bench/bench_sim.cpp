@@ -128,7 +128,10 @@ void BM_ProbeAttempt(benchmark::State& state) {
 
 // Issue 28's landing measurement, not a speed figure: the task's 6 N press landing 2 mm off the free ring's
 // centre (tests/sim/arm_landing.hpp). Arg 0: the free flange, 1: cobot6 with the operational-space law,
-// 2: cobot6 with the Jacobian-transpose law; second arg: the descent speed (mm/s; 80 is the task's). The counters are the physics: the lateral force peak, how far the
+// 2: cobot6 with the Jacobian-transpose law; second arg: the descent speed (mm/s; 80 is the descent skill's, the
+// flange's experiments; experiments/peg_ring_arm.json's motion.contact_approach lands at its speed_m_per_s);
+// third arg: the press ramp after the guard (ms; 0: the set point jumps to the press, as without the contact
+// approach). The counters are the physics: the lateral force peak, how far the
 // ring moved, the translational inertia the contact meets (kg, diagonal of the flange's Cartesian inertia),
 // the coupling of a vertical push at the rim into sideways motion, and the controller's rate and latency.
 void BM_LandingFigures(benchmark::State& state) {
@@ -139,7 +142,8 @@ void BM_LandingFigures(benchmark::State& state) {
                                   : sim_test::armWorldSpec("peg_ring.json", "cobot6", state.range(0) == 1, ideal);
   sim_test::LandingFigures f;
   const double speed = 1e-3 * static_cast<double>(state.range(1));
-  for (auto _ : state) f = sim_test::landingFigures(spec, 0.002, 6.0, speed);
+  const double ramp_s = 1e-3 * static_cast<double>(state.range(2));
+  for (auto _ : state) f = sim_test::landingFigures(spec, 0.002, 6.0, speed, 0.3, ramp_s);
   state.counters["lateral_peak_n"] = f.lateral_peak_n;
   state.counters["normal_peak_n"] = f.normal_peak_n;
   state.counters["ring_shift_mm"] = 1e3 * f.ring_shift_m;
@@ -155,7 +159,11 @@ void BM_LandingFigures(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_LandingFigures)->ArgsProduct({{0, 1, 2}, {80, 20, 10}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LandingFigures)
+    ->ArgsProduct({{0, 1, 2}, {80, 20, 10}, {0}})
+    ->ArgsProduct({{0, 1}, {10, 5}, {30}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PegPressed)->Args({3000, 6})->Args({500, 6})->Args({3000, 30})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArmPegPressed)->Args({3000, 6, 1})->Args({500, 6, 1})->Args({3000, 6, 0})->Args({500, 6, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MeshArmPegPressed)->Args({3000, 6})->Args({500, 6})->Unit(benchmark::kMicrosecond);

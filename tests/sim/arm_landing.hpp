@@ -40,8 +40,11 @@ struct LandingFigures {
   double coupling = 0;
 };
 
+/// `press_ramp_s` > 0: after the guard the set point travels to the press point over that time, as the task's
+/// motion.contact_approach does (lib/tasks/src/peg_ring/guarded_motion.cpp), instead of jumping there.
 inline LandingFigures landingFigures(const sim::WorldSpec& spec, double offset_m, double press_force_n = 6.0,
-                                     double descent_speed_m_per_s = 0.08, double settle_s = 0.3) {
+                                     double descent_speed_m_per_s = 0.08, double settle_s = 0.3,
+                                     double press_ramp_s = 0.0) {
   sim::World world(spec, 1);
   const Eigen::Isometry3d ring0 = world.groundTruth().pose("ring");
   const Eigen::Isometry3d tip = world.flangeToToolTip();
@@ -64,6 +67,7 @@ inline LandingFigures landingFigures(const sim::WorldSpec& spec, double offset_m
   const auto max_steps = static_cast<long long>((travel / descent_speed_m_per_s + 0.5) / dt);
   long long contact_step = -1;
   Eigen::Isometry3d target = flange;
+  double ramp_from_z = 0, press_z = 0;
   double tip_x_at_contact = 0;
   for (long long i = 0; i < max_steps + settle_steps; ++i) {
     if (contact_step < 0) {
@@ -75,8 +79,14 @@ inline LandingFigures landingFigures(const sim::WorldSpec& spec, double offset_m
     if (contact_step < 0 && w.head<3>().norm() > 3.0) {
       contact_step = i;
       tip_x_at_contact = world.toolTipPose().translation().x();
-      target.translation().z() = world.toolTipPose().translation().z() - tip.translation().z() -
-                                 press_force_n / spec.impedance.stiffness_n_per_m.z();
+      ramp_from_z = target.translation().z();
+      press_z = world.toolTipPose().translation().z() - tip.translation().z() -
+                press_force_n / spec.impedance.stiffness_n_per_m.z();
+      target.translation().z() = press_z;
+    }
+    if (contact_step >= 0) {
+      const double done = press_ramp_s > 0 ? std::min(1.0, static_cast<double>(i - contact_step) * dt / press_ramp_s) : 1.0;
+      target.translation().z() = ramp_from_z + done * (press_z - ramp_from_z);
       world.commandFlangePose(target);
     }
     if (contact_step >= 0) {

@@ -23,7 +23,9 @@ TEST_CASE(
     "landing 2 mm off on the free ring at the task's 6 N press, the arm neither drags the peg nor shoves the ring",
     "[sim][robot][landing]") {
   // The impact itself is the links' reflected mass meeting the ring (Λ_zz ≈ 8.6 kg against the flange's 1.2 kg):
-  // no 1 kHz loop hides it (arm_controller.hpp), so its force peak is not held to the flange's. What the
+  // no 1 kHz loop hides it (arm_controller.hpp), so at this 80 mm/s its force peak is not held to the flange's;
+  // the task bounds it by its contact speed (motion.contact_approach, tests/tasks/peg_ring_arm_landing_test.cpp
+  // holds the lateral peak to 2 N under the descent experiments/peg_ring_arm.json runs). What the
   // operational-space law removes is what follows: the coupled, heavy arm sliding the peg sideways over the rim
   // (the drag that pulled pegs in from 2.75 mm) and shoving the free ring.
   const sim_test::LandingFigures shaped = sim_test::landingFigures(onArm("cobot6"), 0.002);

@@ -88,6 +88,20 @@ TEST_CASE("bad experiment input names the file and the key") {
   expect(R"(, "world_overrides": ["nosuch.key=1"])", {}, "world_overrides");
   expect(R"(, "sensing": {"success_rule": "vibes"})", {}, "sensing.success_rule': expected one of");
   expect(R"(, "sensing": {"success_rule": "depth", "success_depth_m": 0})", {}, "'depth' needs success_depth_m > 0");
+  expect(R"(, "motion": {"settle_s": 0.1, "contact_approach": {"press_ramp_s": 0.06}})", {},
+         "motion.contact_approach.press_ramp_s");
+  expect(R"(, "motion": {"contact_approach": {"speed_m_per_s": 0.5}})", {}, "motion.contact_approach.speed_m_per_s");
+  expect(R"(, "motion": {"contact_approach": {"sped_m_per_s": 0.01}})", {}, "sped_m_per_s");
+}
+
+TEST_CASE("the contact approach is off unless the motion section sets its speed") {
+  test_support::TempDir dir;
+  CHECK_FALSE(tasks_test::loadDocument(writeExperiment(dir)).motion.contact_approach.on());
+  const auto on =
+      tasks_test::loadDocument(writeExperiment(dir, R"(, "motion": {"contact_approach": {"speed_m_per_s": 0.01}})"));
+  CHECK(on.motion.contact_approach.on());
+  CHECK(on.motion.contact_approach.below_top_m == 0.002);
+  CHECK(on.motion.contact_approach.press_ramp_s == 0.0);
 }
 
 TEST_CASE("the success rule defaults to the paper's force rule; depth is chosen by name") {

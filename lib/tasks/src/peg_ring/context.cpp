@@ -128,8 +128,13 @@ void PegRingContext::physicsStep() {
     // Press with a defined force where the contact is, instead of the tracking lag of the motion.
     Eigen::Vector3d press = motion_.setPoint();
     press.z() = measuredTip().z() - spec_.motion.press_force_n / world_spec_.impedance.stiffness_n_per_m.z();
-    motion_.holdAt(press);
+    // The ramp raises the force from the guard's to the press's; a set point already below the press point (a
+    // fast landing's tracking lag) goes to it at once, as a ramp from there would hold the larger force longer.
+    const bool ramp = spec_.motion.contact_approach.on() && motion_.setPoint().z() > press.z();
+    motion_.rampTo(press, ramp ? spec_.motion.contact_approach.press_ramp_s : 0.0);
   }
+  // Nothing touched down to the approach's end: the peg is in the hole; the skill finishes the descent.
+  if (approaching_ && contact_time_s_ < 0 && motion_.finished()) startDescendSkill(motion_.setPoint());
   if (motion_end_s_ < 0 && contact_time_s_ < 0 && motion_.finished()) motion_end_s_ = t;
   const double hold = contact_time_s_ >= 0 ? contact_time_s_ : motion_end_s_;
   if (hold >= 0 && t >= hold + 0.5 * spec_.motion.settle_s) {
@@ -163,10 +168,30 @@ void PegRingContext::startDescent() {
   beginDescent(commandedTip());
 }
 
-void PegRingContext::beginDescent(const Eigen::Vector3d& from) {
+void PegRingContext::startDescendSkill(const Eigen::Vector3d& from) {
   const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
-  motion_.start(skills_.descend, from, goal, spec_.motion.descend_duration_s, world_spec_.dt_s,
-                spec_.motion.descend_shape_scale, spec_.sensing.contact_threshold_n, guard_debounce_steps_);
+  double duration_s = spec_.motion.descend_duration_s;
+  if (approaching_) {
+    // The skill covers what the contact approach left of the descent, at the skill's own pace.
+    const double whole_m = spec_.motion.approach_height_m + spec_.motion.insert_depth_m;
+    duration_s *= std::max(0.1, (from.z() - goal.z()) / whole_m);
+  }
+  approaching_ = false;
+  motion_.start(skills_.descend, from, goal, duration_s, world_spec_.dt_s, spec_.motion.descend_shape_scale,
+                spec_.sensing.contact_threshold_n, guard_debounce_steps_);
+}
+
+void PegRingContext::beginDescent(const Eigen::Vector3d& from) {
+  const ContactApproachSpec& a = spec_.motion.contact_approach;
+  const double approach_end_z_m = ring_top_z_m_ - a.below_top_m;
+  approaching_ = a.on() && from.z() > approach_end_z_m;
+  if (approaching_) {
+    // Speed-limited to where a contact can be (the nominal top, less what the ring's true pose may differ).
+    motion_.startLinear(from, Eigen::Vector3d(target_xy_m_.x(), target_xy_m_.y(), approach_end_z_m), a.speed_m_per_s,
+                        spec_.sensing.contact_threshold_n, guard_debounce_steps_);
+  } else {
+    startDescendSkill(from);
+  }
   descent_start_s_ = now();
   contact_time_s_ = motion_end_s_ = -1;
   average_sum_.setZero();

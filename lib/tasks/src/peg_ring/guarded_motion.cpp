@@ -26,6 +26,7 @@ void GuardedMotion::arm(const Eigen::Vector3d& start_tip_m, double guard_force_n
   guard_run_ = 0;
   guard_tripped_ = false;
   held_ = false;
+  ramp_s_ = ramp_elapsed_s_ = 0;
   active_ = true;
 }
 
@@ -47,6 +48,10 @@ Eigen::Vector3d GuardedMotion::step(double dt_s, double force_n) {
   if (guard_force_n_ > 0) {
     guard_run_ = force_n > guard_force_n_ ? guard_run_ + 1 : 0;
     if (guard_run_ >= guard_debounce_steps_) guard_tripped_ = true;
+  }
+  if (held_ && ramp_elapsed_s_ < ramp_s_) {
+    ramp_elapsed_s_ = std::min(ramp_s_, ramp_elapsed_s_ + dt_s);
+    set_point_m_ = ramp_from_m_ + (ramp_elapsed_s_ / ramp_s_) * (ramp_to_m_ - ramp_from_m_);
   }
   if (guard_tripped_ || held_) return set_point_m_;
   if (linear_) {

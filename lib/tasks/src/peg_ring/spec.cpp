@@ -104,6 +104,20 @@ MotionSpec parseMotion(const common::JsonReader& r) {
     c.settle_s = l.inRange("settle_s", 0.0, 1.0, c.settle_s);
     l.finish();
   }
+  if (r.has("contact_approach")) {
+    const auto a = r.object("contact_approach");
+    ContactApproachSpec& c = m.contact_approach;
+    // 0 = off; above 0.1 m/s the move is no slower than the descent skill it replaces.
+    c.speed_m_per_s = a.inRange("speed_m_per_s", 0.0, 0.1, c.speed_m_per_s);
+    c.below_top_m = a.inRange("below_top_m", 0.0, 0.02, c.below_top_m);
+    c.press_ramp_s = a.inRange("press_ramp_s", 0.0, 1.0, c.press_ramp_s);
+    // The decision averages the second half of the settle window: the press must be reached before it.
+    if (c.press_ramp_s > 0.5 * m.settle_s)
+      throw a.error("press_ramp_s", "must be at most half of motion.settle_s (the decision's averaging starts there)");
+    if (c.on() && m.insert_depth_m <= c.below_top_m)
+      throw a.error("below_top_m", "must be less than motion.insert_depth_m");
+    a.finish();
+  }
   r.finish();
   return m;
 }

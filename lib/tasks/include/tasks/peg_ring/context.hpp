@@ -108,6 +108,8 @@ class PegRingContext {
   void recordFrame();
   /// (Re)starts the guarded descent from `from` and the sensing of the attempt, its clock included.
   void beginDescent(const Eigen::Vector3d& from);
+  /// The descent skill from `from` to the attempt's goal, guarded (the whole descent without a contact approach).
+  void startDescendSkill(const Eigen::Vector3d& from);
   /// One physics step of locating (phase changes at the servo rate, as a controller's guarded move).
   void stepLocate();
   /// A straight move of the tip set point to `goal` at constant speed; guarded against the wall when `guarded`.
@@ -148,6 +150,7 @@ class PegRingContext {
   // sensing of the current descent
   double descent_start_s_ = 0;
   double contact_time_s_ = -1;
+  bool approaching_ = false;  ///< in the speed-limited part of the descent (motion.contact_approach)
   double motion_end_s_ = -1;
   Wrench average_sum_ = Wrench::Zero();
   int average_count_ = 0;

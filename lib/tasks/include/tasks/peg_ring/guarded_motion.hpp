@@ -30,7 +30,18 @@ class GuardedMotion {
   /// Holds the set point at `tip_m` from now on (the rollout no longer advances).
   void holdAt(const Eigen::Vector3d& tip_m) {
     set_point_m_ = tip_m;
+    ramp_s_ = 0;
     held_ = true;
+  }
+  /// Holds as holdAt, but the set point travels to `tip_m` in a straight line over `duration_s` first (at a
+  /// stuck contact the force follows the spring, so this ramps the force to the press).
+  void rampTo(const Eigen::Vector3d& tip_m, double duration_s) {
+    ramp_from_m_ = set_point_m_;
+    ramp_to_m_ = tip_m;
+    ramp_s_ = duration_s;
+    ramp_elapsed_s_ = 0;
+    held_ = true;
+    if (!(duration_s > 0)) set_point_m_ = tip_m;
   }
   bool held() const { return held_; }
 
@@ -55,6 +66,9 @@ class GuardedMotion {
   Eigen::Vector3d linear_start_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d linear_direction_ = Eigen::Vector3d::Zero();
   double linear_length_m_ = 0, linear_done_m_ = 0, linear_speed_m_per_s_ = 0;
+  // the ramp of a hold (rampTo)
+  Eigen::Vector3d ramp_from_m_ = Eigen::Vector3d::Zero(), ramp_to_m_ = Eigen::Vector3d::Zero();
+  double ramp_s_ = 0, ramp_elapsed_s_ = 0;
 };
 
 }  // namespace tasks::peg_ring

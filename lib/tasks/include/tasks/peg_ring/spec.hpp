@@ -102,6 +102,24 @@ struct LocateSpec {
   double settle_s = 0.02;
 };
 
+/// The contact approach of the descent (motion.contact_approach; off when speed_m_per_s is 0, the flange's
+/// experiments): as a cobot's force mode lands (a speed-limited move until contact, then the force target
+/// ramped in), the set point leaves the approach point, approach_height_m above the ring's NOMINAL top, in a
+/// straight line at `speed_m_per_s` down to `below_top_m` under that top; the descent skill takes it from there
+/// when nothing was touched (the peg is in the hole). The contact speed then bounds the impact the arm's
+/// reflected mass brings (results/peg_ring_arm/README.md). When the guard trips, the set point moves to the
+/// press point (press_force_n / k_z below the contact) over `press_ramp_s` instead of at once, so the force
+/// rises from the guard to the press without the step's overshoot (a set point already below the press point,
+/// the tracking lag of the skill's faster landing on the table under the hole, goes there at once).
+struct ContactApproachSpec {
+  double speed_m_per_s = 0.0;
+  /// More than guard / k_z (0.6 mm) plus the guard's delay at that speed: the force builds over this travel
+  /// (at 1 mm the move ended before the guard on some landings, and the skill pressed on).
+  double below_top_m = 0.002;
+  double press_ramp_s = 0.0;
+  bool on() const { return speed_m_per_s > 0; }
+};
+
 /// The motion of one attempt, in the ring's nominal frame (z up from the ring's top face).
 struct MotionSpec {
   double approach_height_m = 0.01;  ///< peg tip above the ring's top face while moving between points
@@ -121,6 +139,7 @@ struct MotionSpec {
   Eigen::Vector2d descend_shape_scale{0.0, 0.0};
   Eigen::Vector2d retract_shape_scale{0.0, 0.0};
   LocateSpec locate;  ///< used only with policy.relabel "located_centre"
+  ContactApproachSpec contact_approach;
 };
 
 /// Sensing as in the paper: contact when |f| > h1, success when |f - f_d| < h2. The wrench distance uses
