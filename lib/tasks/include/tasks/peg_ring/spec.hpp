@@ -113,8 +113,7 @@ struct LocateSpec {
 /// the tracking lag of the skill's faster landing on the table under the hole, goes there at once).
 struct ContactApproachSpec {
   double speed_m_per_s = 0.0;
-  /// More than guard / k_z (0.6 mm) plus the guard's delay at that speed: the force builds over this travel
-  /// (at 1 mm the move ended before the guard on some landings, and the skill pressed on).
+  /// More than guard / k_z (0.6 mm) plus the guard's delay at that speed: the force builds over this travel.
   double below_top_m = 0.002;
   double press_ramp_s = 0.0;
   bool on() const { return speed_m_per_s > 0; }
