@@ -3,9 +3,13 @@
 // at 6 N, with the datasheet sensor. experiments/peg_ring_arm.json turns on motion.contact_approach (a
 // speed-limited move from the approach point to below the ring's nominal top, the press ramped in); with it
 // off, the descent skill lands at its own speed and the arm's reflected mass makes the impact.
+#include <Eigen/Dense>
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
 
+#include "common/random.hpp"
 #include "support/paths.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/policy.hpp"
@@ -26,11 +30,12 @@ struct ArmLanding {
   sim::Wrench decision = sim::Wrench::Zero();  ///< the decision wrench, as the robot reads it
 };
 
-ArmLanding landArm(const std::vector<std::string>& sets, const Eigen::Vector2d& offset_m) {
+ArmLanding landArm(const std::vector<std::string>& sets, const Eigen::Vector2d& offset_m,
+                   const std::string& experiment = "peg_ring_arm.json") {
   // The robot's unknown errors off, so the landing is at exactly `offset_m` from the true centre.
   std::vector<std::string> overrides = {"robot.repeatability_m=0", "robot.grasp_offset_m=0", "robot.grasp_tilt_rad=0"};
   overrides.insert(overrides.end(), sets.begin(), sets.end());
-  const PegRingSpec spec = loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring_arm.json", overrides);
+  const PegRingSpec spec = loadPegRingSpec(test_support::sourceDir() + "/experiments/" + experiment, overrides);
   auto policy = makePolicy(spec.policy, 1);
   PegRingContext ctx(spec, spec.world, spec.skills, *policy);
   ctx.setWorld(std::make_unique<sim::World>(spec.world, 1001));
@@ -70,6 +75,54 @@ ArmLanding landArm(const std::vector<std::string>& sets, const Eigen::Vector2d& 
   return out;
 }
 
+/// What the decision wrenches of landings on the ring's top tell of the offset (the method of
+/// tests/sim/wrench_information_test.cpp): the centre of pressure (torque at the end face over f_z, tool length
+/// only), a cubic least-squares fit of the offset's distance on its distance from the axis (first half of the
+/// landings fitted, second half predicted), and its direction against the offset's.
+struct LandingInformation {
+  double distance_rmse_m = 0, mean_predictor_m = 0;  ///< held-out RMSE of the fit and of predicting the mean
+  double max_direction_error_deg = 0;
+};
+
+LandingInformation landingInformation(const std::string& experiment, const std::vector<std::string>& sets) {
+  constexpr int kLandings = 40;
+  constexpr double kPi = 3.14159265358979323846;
+  common::Random rng(1001);  // a development stream: the offsets, 1.4-5 mm (the peg's rim on the ring's top)
+  std::vector<double> distance, cop_distance;
+  LandingInformation out;
+  for (int k = 0; k < kLandings; ++k) {
+    const double r = rng.uniform(0.0014, 0.005), a = rng.uniform(0.0, 2 * kPi);
+    const sim::Wrench w = landArm(sets, Eigen::Vector2d(r * std::cos(a), r * std::sin(a)), experiment).decision;
+    const double face_z = -0.08;  // the peg's end face in the sensor frame (worlds/peg_ring.json's tool)
+    const Eigen::Vector2d cop((face_z * w.x() - w[4]) / w.z(), (w[3] + face_z * w.y()) / w.z());
+    distance.push_back(r);
+    cop_distance.push_back(cop.norm());
+    const double e = std::remainder(std::atan2(cop.y(), cop.x()) - a, 2 * kPi);
+    out.max_direction_error_deg = std::max(out.max_direction_error_deg, std::abs(e) * 180 / kPi);
+  }
+  const int n = kLandings / 2;
+  const auto row = [&](int i) {
+    const double x = cop_distance[static_cast<std::size_t>(i)] * 1e3;  // mm: a well-conditioned cubic
+    return Eigen::RowVector4d(1, x, x * x, x * x * x);
+  };
+  Eigen::MatrixXd X(n, 4);
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) {
+    X.row(i) = row(i);
+    y[i] = distance[static_cast<std::size_t>(i)];
+  }
+  const Eigen::Vector4d b = X.colPivHouseholderQr().solve(y);
+  double fit = 0, mean = 0;
+  for (int i = n; i < kLandings; ++i) {
+    const double d = distance[static_cast<std::size_t>(i)];
+    fit += std::pow(row(i).dot(b) - d, 2);
+    mean += std::pow(y.mean() - d, 2);
+  }
+  out.distance_rmse_m = std::sqrt(fit / n);
+  out.mean_predictor_m = std::sqrt(mean / n);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("the arm lands 2 mm off at the task's 6 N press with a lateral peak of at most 2 N",
@@ -101,4 +154,23 @@ TEST_CASE("the contact approach does not slow a descent into the hole beyond its
   INFO("decided after " << centred.descent_s << " s, lateral peak " << centred.lateral_peak_n << " N");
   CHECK(centred.contact);
   CHECK(centred.descent_s < 1.0);
+}
+
+TEST_CASE("the soft landing's wrench tells the offset nearly as the flange's does; the skill's landing on the arm does not",
+          "[peg_ring][arm][landing]") {
+  const LandingInformation flange = landingInformation("peg_ring.json", {});
+  const LandingInformation soft = landingInformation("peg_ring_arm.json", {});
+  const LandingInformation hard = landingInformation("peg_ring_arm.json", {"motion.contact_approach.speed_m_per_s=0"});
+  std::ostringstream text;
+  for (const auto& [name, l] : {std::pair{"flange", flange}, std::pair{"arm, contact approach", soft},
+                                std::pair{"arm, descent skill", hard}})
+    text << name << ": distance held-out RMSE " << l.distance_rmse_m << " m (the mean " << l.mean_predictor_m
+         << " m), largest direction error " << l.max_direction_error_deg << " deg\n";
+  INFO(text.str());
+  CHECK(flange.distance_rmse_m < 0.5 * flange.mean_predictor_m);
+  CHECK(soft.distance_rmse_m < 0.5 * soft.mean_predictor_m);
+  CHECK(soft.max_direction_error_deg < 10.0);
+  // The test can tell: the impact's wrench gives a worse distance than the mean and directions off by more.
+  CHECK(hard.distance_rmse_m > hard.mean_predictor_m);
+  CHECK(hard.max_direction_error_deg > 10.0);
 }
