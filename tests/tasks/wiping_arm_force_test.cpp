@@ -32,25 +32,8 @@ sim::WorldSpec armTabletop(bool inertia_shaping) {
 ArmStrokeForce armStrokeForce(bool inertia_shaping, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const sim::WorldSpec world_spec = armTabletop(inertia_shaping);
   sim::World world(world_spec, 1);
-  test_support::TempDir dir;
-  const auto files = wiping_test::writeSkills(dir);
-  const dmp::SkillSpec s1 = dmp::readSkillFile(files.transfer), s2 = dmp::readSkillFile(files.retreat),
-                       s3 = dmp::readSkillFile(files.stroke);
-  WipingSetup setup;
-  setup.force.contact_force_n = 10.0;
-  setup.force.contact_threshold_n = 3.0;
-  CleaningSpec cleaning;
-  cleaning.start_m = from;
-  cleaning.end_m = to;
-  setup.frame = SweepFrame::fromCleaning(cleaning);
-  setup.skill1 = &s1;
-  setup.skill2 = &s2;
-  setup.skill3 = &s3;
-  setup.pad_yaw_rad = padYawFor(setup.frame, world);
-  Eigen::Isometry3d pad = Eigen::Isometry3d::Identity();
-  pad.linear() = Eigen::AngleAxisd(setup.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  pad.translation() = Eigen::Vector3d(from.x(), from.y(), 0.02);
-  world.resetFlange(pad * world.flangeToToolTip().inverse());
+  const wiping_test::StrokeRig rig(world, from, to, 10.0, 3.0);
+  const WipingSetup& setup = rig.setup;
   WipingController controller(setup, world);
   controller.startStroke(from, to);
 

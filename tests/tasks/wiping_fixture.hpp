@@ -8,7 +8,9 @@
 #include "dmp/min_jerk.hpp"
 #include "dmp/skill_file.hpp"
 #include "support/temp_dir.hpp"
+#include "sim/world.hpp"
 #include "tasks/wiping/spec.hpp"
+#include "tasks/wiping/wiping_controller.hpp"
 #include "support/paths.hpp"
 
 namespace wiping_test {
@@ -50,6 +52,42 @@ inline Skills writeSkills(const test_support::TempDir& dir) {
   dmp::writeSkillFile(s.stroke, minJerkSkill(line, {0.0, 0.5, 1.0}, 2.0));
   return s;
 }
+
+/// One stroke of skill 3 from `from` to `to` at `force_n` (guard `threshold_n`): the skills written and read
+/// back, the setup pointing at them (so the rig stays where it was made), and the pad put 2 cm above `from`
+/// at the run's yaw for `world`.
+class StrokeRig {
+ public:
+  StrokeRig(sim::World& world, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double force_n,
+            double threshold_n) {
+    const Skills files = writeSkills(dir_);
+    transfer_ = dmp::readSkillFile(files.transfer);
+    retreat_ = dmp::readSkillFile(files.retreat);
+    stroke_ = dmp::readSkillFile(files.stroke);
+    setup.force.contact_force_n = force_n;
+    setup.force.contact_threshold_n = threshold_n;
+    tasks::wiping::CleaningSpec cleaning;
+    cleaning.start_m = from;
+    cleaning.end_m = to;
+    setup.frame = tasks::wiping::SweepFrame::fromCleaning(cleaning);
+    setup.skill1 = &transfer_;
+    setup.skill2 = &retreat_;
+    setup.skill3 = &stroke_;
+    setup.pad_yaw_rad = tasks::wiping::padYawFor(setup.frame, world);
+    Eigen::Isometry3d pad = Eigen::Isometry3d::Identity();
+    pad.linear() = Eigen::AngleAxisd(setup.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pad.translation() = Eigen::Vector3d(from.x(), from.y(), 0.02);
+    world.resetFlange(pad * world.flangeToToolTip().inverse());
+  }
+  StrokeRig(const StrokeRig&) = delete;
+  StrokeRig& operator=(const StrokeRig&) = delete;
+
+  tasks::wiping::WipingSetup setup;
+
+ private:
+  test_support::TempDir dir_;
+  dmp::SkillSpec transfer_, retreat_, stroke_;
+};
 
 /// An experiment file in `dir` on worlds/tabletop.json and the shipped tree, with
 /// `extra` (JSON members, without braces) appended.

@@ -23,25 +23,8 @@ StrokeRun runFlatStroke(double set_force_n, const Eigen::Vector2d& from, const E
   const sim::WorldSpec world_spec =
       sim::loadWorldSpec(wiping_test::sourcePath("worlds/tabletop.json"), {"parts.count=0"});
   sim::World world(world_spec, 1);
-  test_support::TempDir dir;
-  const auto files = wiping_test::writeSkills(dir);
-  const dmp::SkillSpec s1 = dmp::readSkillFile(files.transfer), s2 = dmp::readSkillFile(files.retreat),
-                       s3 = dmp::readSkillFile(files.stroke);
-  WipingSetup setup;
-  setup.force.contact_force_n = set_force_n;
-  setup.force.contact_threshold_n = 0.3 * set_force_n;
-  CleaningSpec cleaning;
-  cleaning.start_m = from;
-  cleaning.end_m = to;
-  setup.frame = SweepFrame::fromCleaning(cleaning);
-  setup.skill1 = &s1;
-  setup.skill2 = &s2;
-  setup.skill3 = &s3;
-  setup.pad_yaw_rad = padYawFor(setup.frame, world);
-  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-  start.linear() = Eigen::AngleAxisd(setup.pad_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  start.translation() = Eigen::Vector3d(from.x(), from.y(), 0.02) - world.flangeToToolTip().translation();
-  world.resetFlange(start);
+  const wiping_test::StrokeRig rig(world, from, to, set_force_n, 0.3 * set_force_n);
+  const WipingSetup& setup = rig.setup;
   WipingController controller(setup, world);
   controller.startStroke(from, to);
 
