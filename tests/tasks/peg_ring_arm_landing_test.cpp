@@ -13,6 +13,7 @@
 #include "support/paths.hpp"
 #include "tasks/peg_ring/context.hpp"
 #include "tasks/peg_ring/policy.hpp"
+#include "tasks/peg_ring/sensing.hpp"
 #include "tasks/peg_ring/spec.hpp"
 
 using namespace tasks::peg_ring;
@@ -153,7 +154,9 @@ TEST_CASE("the contact approach does not slow a descent into the hole beyond its
   const ArmLanding centred = landArm({}, Eigen::Vector2d::Zero());
   INFO("decided after " << centred.descent_s << " s, lateral peak " << centred.lateral_peak_n << " N");
   CHECK(centred.contact);
-  CHECK(centred.descent_s < 1.0);
+  // The attempt's timeout is 2 s; the floor approach (contact_approach.above_floor_m) adds its last 2 mm and
+  // more at 10 mm/s: measured 1.03 s.
+  CHECK(centred.descent_s < 1.5);
 }
 
 TEST_CASE("the soft landing's wrench tells the offset nearly as the flange's does; the skill's landing on the arm does not",
@@ -173,4 +176,73 @@ TEST_CASE("the soft landing's wrench tells the offset nearly as the flange's doe
   // The test can tell: the impact's wrench gives a worse distance than the mean and directions off by more.
   CHECK(hard.distance_rmse_m > hard.mean_predictor_m);
   CHECK(hard.max_direction_error_deg > 10.0);
+}
+
+namespace {
+
+/// An in-hole landing `offset_m` from the true centre through the task's descent: the decision wrench and the
+/// wrench the press settles to, the sensor's mean over 50 ms starting 0.5 s after the decision (the set point
+/// held at the press). Robot errors off, datasheet sensor.
+struct InHoleLanding {
+  bool inserted_depth = false;  ///< the robot's own kinematics put the tip below the success depth
+  bool contact = false;
+  sim::Wrench decision = sim::Wrench::Zero(), settled = sim::Wrench::Zero();
+  double distance_n = 0;  ///< |decision - settled| in the success test's metric
+};
+
+InHoleLanding landArmInHole(const std::vector<std::string>& sets, const Eigen::Vector2d& offset_m) {
+  std::vector<std::string> overrides = {"robot.repeatability_m=0", "robot.grasp_offset_m=0", "robot.grasp_tilt_rad=0"};
+  overrides.insert(overrides.end(), sets.begin(), sets.end());
+  const PegRingSpec spec = loadPegRingSpec(test_support::sourceDir() + "/experiments/peg_ring_arm.json", overrides);
+  auto policy = makePolicy(spec.policy, 1);
+  PegRingContext ctx(spec, spec.world, spec.skills, *policy);
+  ctx.setWorld(std::make_unique<sim::World>(spec.world, 1001));
+  const Eigen::Vector2d xy = ctx.world().groundTruth().pose("ring").translation().head<2>() + offset_m;
+  ctx.beginTrial(nullptr, 5);
+  ctx.resetAbove(xy);
+  ctx.setTarget(xy);
+  ctx.startDescent();
+  constexpr int kStepsPerTick = 10;
+  DescentState state = DescentState::Running;
+  while ((state = ctx.updateDescent()) == DescentState::Running)
+    for (int s = 0; s < kStepsPerTick; ++s) ctx.physicsStep();
+  InHoleLanding out;
+  out.contact = state == DescentState::ConcludedContact;
+  out.decision = ctx.decisionWrench();
+  const double decided_s = ctx.now();
+  int n = 0;
+  while (ctx.now() < decided_s + 0.55) {
+    ctx.physicsStep();
+    if (ctx.now() >= decided_s + 0.5) {
+      out.settled += ctx.world().sensorWrench();
+      ++n;
+    }
+  }
+  out.settled /= std::max(n, 1);
+  out.inserted_depth = ctx.measuredTip().z() < ctx.ringTopZ() - spec.sensing.success_depth_m;
+  out.distance_n = wrenchDistance(out.decision, out.settled, spec.sensing);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("on the arm the in-hole decision reads the settled press: landed at the approach's speed on the floor",
+          "[peg_ring][arm][landing]") {
+  // The arm's in-hole landing at the skill's speed (0.1 m/s on 8.6 kg) leaves a lateral transient that the peg,
+  // held by friction on the floor, takes > 0.5 s to creep out of; through the 80 mm lever from the sensor to
+  // the tip it moves the torque by 2-3 N in the success test's metric (h2 = 2 N), so inserted pegs were
+  // judged out. With contact_approach.above_floor_m the floor is met at the approach's 10 mm/s.
+  const double h2 = 2.0;
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.0006, 0), Eigen::Vector2d(0, -0.0006)}) {
+    const InHoleLanding now = landArmInHole({}, offset);
+    const InHoleLanding skill = landArmInHole({"motion.contact_approach.above_floor_m=0"}, offset);
+    INFO("offset " << offset.transpose() << ": decision to settled " << now.distance_n << " N (floor approach), "
+                   << skill.distance_n << " N (skill to the floor)");
+    REQUIRE(now.contact);
+    REQUIRE(now.inserted_depth);
+    CHECK(now.distance_n < 0.5 * h2);  // measured 0.57 N: a slow creep of the held peg remains
+    // The test can tell: the skill's landing decides on a wrench a success threshold away from its own rest.
+    REQUIRE(skill.contact);
+    CHECK(skill.distance_n > h2);  // measured 2.81 N
+  }
 }

@@ -135,6 +135,13 @@ void PegRingContext::physicsStep() {
   }
   // Nothing touched down to the approach's end: the peg is in the hole; the skill finishes the descent.
   if (approaching_ && contact_time_s_ < 0 && motion_.finished()) startDescendSkill(motion_.setPoint());
+  // Above the hole's floor with nothing touched: land on it as on the ring's top, at the approach's speed.
+  if (to_floor_ && contact_time_s_ < 0 && motion_.finished()) {
+    to_floor_ = false;
+    const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
+    motion_.startLinear(motion_.setPoint(), goal, spec_.motion.contact_approach.speed_m_per_s,
+                        spec_.sensing.contact_threshold_n, guard_debounce_steps_);
+  }
   if (motion_end_s_ < 0 && contact_time_s_ < 0 && motion_.finished()) motion_end_s_ = t;
   const double hold = contact_time_s_ >= 0 ? contact_time_s_ : motion_end_s_;
   if (hold >= 0 && t >= hold + 0.5 * spec_.motion.settle_s) {
@@ -169,8 +176,11 @@ void PegRingContext::startDescent() {
 }
 
 void PegRingContext::startDescendSkill(const Eigen::Vector3d& from) {
-  const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
+  Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
   double duration_s = spec_.motion.descend_duration_s;
+  // In the hole (the approach ended untouched): the skill stops short of the floor, the nominal table top.
+  to_floor_ = approaching_ && spec_.motion.contact_approach.above_floor_m > 0;
+  if (to_floor_) goal.z() = std::max(goal.z(), world_spec_.table.top_z_m + spec_.motion.contact_approach.above_floor_m);
   if (approaching_) {
     // The skill covers what the contact approach left of the descent, at the skill's own pace.
     const double whole_m = spec_.motion.approach_height_m + spec_.motion.insert_depth_m;
@@ -185,6 +195,7 @@ void PegRingContext::beginDescent(const Eigen::Vector3d& from) {
   const ContactApproachSpec& a = spec_.motion.contact_approach;
   const double approach_end_z_m = ring_top_z_m_ - a.below_top_m;
   approaching_ = a.on() && from.z() > approach_end_z_m;
+  to_floor_ = false;
   if (approaching_) {
     // Speed-limited to where a contact can be (the nominal top, less what the ring's true pose may differ).
     motion_.startLinear(from, Eigen::Vector3d(target_xy_m_.x(), target_xy_m_.y(), approach_end_z_m), a.speed_m_per_s,

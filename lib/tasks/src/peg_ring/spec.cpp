@@ -111,6 +111,7 @@ MotionSpec parseMotion(const common::JsonReader& r) {
     c.speed_m_per_s = a.inRange("speed_m_per_s", 0.0, 0.1, c.speed_m_per_s);
     c.below_top_m = a.inRange("below_top_m", 0.0, 0.02, c.below_top_m);
     c.press_ramp_s = a.inRange("press_ramp_s", 0.0, 1.0, c.press_ramp_s);
+    c.above_floor_m = a.inRange("above_floor_m", 0.0, 0.02, c.above_floor_m);
     // The decision averages the second half of the settle window: the press must be reached before it.
     if (c.press_ramp_s > 0.5 * m.settle_s)
       throw a.error("press_ramp_s", "must be at most half of motion.settle_s (the decision's averaging starts there)");

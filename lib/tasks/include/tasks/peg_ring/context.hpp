@@ -151,6 +151,7 @@ class PegRingContext {
   double descent_start_s_ = 0;
   double contact_time_s_ = -1;
   bool approaching_ = false;  ///< in the speed-limited part of the descent (motion.contact_approach)
+  bool to_floor_ = false;     ///< in the hole, the skill's part above the floor (contact_approach.above_floor_m)
   double motion_end_s_ = -1;
   Wrench average_sum_ = Wrench::Zero();
   int average_count_ = 0;

@@ -116,6 +116,10 @@ struct ContactApproachSpec {
   /// More than guard / k_z (0.6 mm) plus the guard's delay at that speed: the force builds over this travel.
   double below_top_m = 0.002;
   double press_ramp_s = 0.0;
+  /// 0 (default): in the hole the skill runs to the descent's goal and lands on the table at its own speed.
+  /// > 0: the skill stops this far above the table's nominal top (the hole's floor) and a move at
+  /// `speed_m_per_s` lands the peg there, as on the ring's top, so the in-hole press settles before the decision.
+  double above_floor_m = 0.0;
   bool on() const { return speed_m_per_s > 0; }
 };
 
