@@ -92,6 +92,7 @@ TEST_CASE("bad experiment input names the file and the key") {
          "motion.contact_approach.press_ramp_s");
   expect(R"(, "motion": {"contact_approach": {"speed_m_per_s": 0.5}})", {}, "motion.contact_approach.speed_m_per_s");
   expect(R"(, "motion": {"contact_approach": {"sped_m_per_s": 0.01}})", {}, "sped_m_per_s");
+  expect(R"(, "motion": {"contact_approach": {"above_floor_m": 0.05}})", {}, "motion.contact_approach.above_floor_m");
 }
 
 TEST_CASE("the contact approach is off unless the motion section sets its speed") {
@@ -102,6 +103,7 @@ TEST_CASE("the contact approach is off unless the motion section sets its speed"
   CHECK(on.motion.contact_approach.on());
   CHECK(on.motion.contact_approach.below_top_m == 0.002);
   CHECK(on.motion.contact_approach.press_ramp_s == 0.0);
+  CHECK(on.motion.contact_approach.above_floor_m == 0.0);  // in the hole the skill lands on the floor
 }
 
 TEST_CASE("the success rule defaults to the paper's force rule; depth is chosen by name") {
