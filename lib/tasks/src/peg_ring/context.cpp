@@ -138,8 +138,7 @@ void PegRingContext::physicsStep() {
   // Above the hole's floor with nothing touched: land on it as on the ring's top, at the approach's speed.
   if (to_floor_ && contact_time_s_ < 0 && motion_.finished()) {
     to_floor_ = false;
-    const Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
-    motion_.startLinear(motion_.setPoint(), goal, spec_.motion.contact_approach.speed_m_per_s,
+    motion_.startLinear(motion_.setPoint(), insertedGoal(), spec_.motion.contact_approach.speed_m_per_s,
                         spec_.sensing.contact_threshold_n, guard_debounce_steps_);
   }
   if (motion_end_s_ < 0 && contact_time_s_ < 0 && motion_.finished()) motion_end_s_ = t;
@@ -175,8 +174,12 @@ void PegRingContext::startDescent() {
   beginDescent(commandedTip());
 }
 
+Eigen::Vector3d PegRingContext::insertedGoal() const {
+  return {target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m};
+}
+
 void PegRingContext::startDescendSkill(const Eigen::Vector3d& from) {
-  Eigen::Vector3d goal(target_xy_m_.x(), target_xy_m_.y(), ring_top_z_m_ - spec_.motion.insert_depth_m);
+  Eigen::Vector3d goal = insertedGoal();
   double duration_s = spec_.motion.descend_duration_s;
   // In the hole (the approach ended untouched): the skill stops short of the floor, the nominal table top.
   to_floor_ = approaching_ && spec_.motion.contact_approach.above_floor_m > 0;

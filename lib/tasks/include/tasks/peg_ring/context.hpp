@@ -110,6 +110,8 @@ class PegRingContext {
   void beginDescent(const Eigen::Vector3d& from);
   /// The descent skill from `from` to the attempt's goal, guarded (the whole descent without a contact approach).
   void startDescendSkill(const Eigen::Vector3d& from);
+  /// Where a descent ends: the target's xy at the insertion depth below the ring's nominal top.
+  Eigen::Vector3d insertedGoal() const;
   /// One physics step of locating (phase changes at the servo rate, as a controller's guarded move).
   void stepLocate();
   /// A straight move of the tip set point to `goal` at constant speed; guarded against the wall when `guarded`.
