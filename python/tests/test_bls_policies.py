@@ -52,10 +52,11 @@ def test_numpy_frozen_bls_gives_the_attempts_of_bls_frozen(tmp_path):
     assert len(attempts_c) == 8 and attempts_c.sum() > 8  # 2 seeds x 4 insertions, some of them searched
     np.testing.assert_array_equal(attempts_p, attempts_c)
     # NumPy and Eigen sum in different orders, so a prediction differs in its last bits (1e-19 m). The contact
-    # amplifies that: a settled wrench moves by up to 1e-4 N for a commanded point one ulp away (a peg sliding
-    # on the rim), and so do the later predictions. The points agree to a micrometre, the clearance is 1 mm.
-    np.testing.assert_allclose(points_p, points_c, rtol=0, atol=1e-6)
-    np.testing.assert_allclose(rp.attempts["correction"], rc.attempts["correction"], rtol=0, atol=1e-6, equal_nan=True)
+    # amplifies that: a peg sliding on the rim settles to a wrench that moves by up to 1e-4 N for a commanded point
+    # one ulp away, and so do the later predictions (7 of these 52 coordinates differ, by at most 7e-6 m). The
+    # points agree to 10 micrometres, 1 % of the 1 mm clearance; the attempts and successes exactly.
+    np.testing.assert_allclose(points_p, points_c, rtol=0, atol=1e-5)
+    np.testing.assert_allclose(rp.attempts["correction"], rc.attempts["correction"], rtol=0, atol=1e-5, equal_nan=True)
     assert np.isnan(rp.attempts["prediction"]).all()  # a Python policy's moves are logged, not its raw answers
     np.testing.assert_array_equal(rp.attempts["success"], rc.attempts["success"])
     assert rp.groups == ["numpy_frozen"]

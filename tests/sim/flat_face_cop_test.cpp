@@ -74,7 +74,8 @@ double checkCentreOfPressure(const sim::WorldSpec& spec, double max_direction_er
 TEST_CASE("flat peg landed on the ring: centre of pressure between chord and crescent centroid", "[sim][flat_face]") {
   for (const char* model : {"linear", "rigid", "hunt_crossley"}) {
     DYNAMIC_SECTION(model) {
-      checkCentreOfPressure(sim_test::pegRing({std::string("contact.model=") + model}),
+      // The full 32-point crescent, which the default reduction (below) must reproduce.
+      checkCentreOfPressure(sim_test::pegRing({std::string("contact.model=") + model, "contact.reduce_crescent=false"}),
                             std::string(model) == "rigid" ? 30.0 : 5.0);
     }
   }
@@ -97,7 +98,8 @@ TEST_CASE("the crescent reduced to its moments keeps the centre of pressure (con
   // landed centre of pressure; at the committed 10 iterations they differ by the free ring's unconverged solve.
   for (const double d : {0.0015, 0.003, 0.005}) {
     const Eigen::Vector2d offset(d * std::cos(0.7), d * std::sin(0.7));
-    const auto full = sim_test::guardedPress(sim_test::pegRing({"solver.iterations=400"}), offset);
+    const auto full =
+        sim_test::guardedPress(sim_test::pegRing({"solver.iterations=400", "contact.reduce_crescent=false"}), offset);
     const auto reduced =
         sim_test::guardedPress(sim_test::pegRing({"solver.iterations=400", "contact.reduce_crescent=true"}), offset);
     REQUIRE_FALSE(full.inserted);

@@ -39,6 +39,13 @@ TEST_CASE("overrides reach nested keys", "[sim][spec]") {
   CHECK(spec.impedance.stiffness_n_per_m == Eigen::Vector3d(1, 2, 3));
 }
 
+TEST_CASE("the crescent is reduced by default only where the reduction is exact", "[sim][spec]") {
+  CHECK(sim_test::pegRing().contact.reduce_crescent);
+  CHECK(sim_test::pegRing({"contact.model=rigid"}).contact.reduce_crescent);
+  CHECK_FALSE(sim_test::pegRing({"contact.model=hunt_crossley"}).contact.reduce_crescent);
+  CHECK_FALSE(sim_test::pegRing({"contact.reduce_crescent=false"}).contact.reduce_crescent);
+}
+
 TEST_CASE("bad world input is rejected with the key path", "[sim][spec]") {
   CHECK_THAT(errorOf({"ring.inner_diamter_m=0.04"}), Catch::Contains("ring.inner_diamter_m"));
   CHECK_THAT(errorOf({"contact.model=soft"}), Catch::Contains("contact.model"));

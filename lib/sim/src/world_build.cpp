@@ -128,7 +128,8 @@ void World::Impl::buildRing(common::Random& rng) {
   options.prune = spec.contact.prune_ring_pieces;
   options.top.in_compound = ring_to_body.inverse();
   options.top.region = {0.5 * r.inner_diameter_m + r.chamfer_m, 0.5 * r.outer_diameter_m};
-  options.top.reduce_crescent = spec.contact.reduce_crescent;
+  // A spec built in code keeps the struct's default; Hunt-Crossley never reduces (world_spec.hpp).
+  options.top.reduce_crescent = spec.contact.reduce_crescent && spec.contact.model != ContactModel::hunt_crossley;
   ring_collision = detail::registerRingCollision(*dispatcher, ring_shape.shape, options);
   // Mass 0 makes Bullet's body static; it must then get no inertia either (Bullet would invert it).
   ring = r.clamped ? addBody(ring_shape.shape, 0.0, detail::toBt(pose) * ring_to_body, r.material)

@@ -197,9 +197,11 @@ void parseSections(const JsonReader& root, WorldSpec& w) {
     w.contact.hc_exponent = r.inRange("hc_exponent", 1.0, 3.0, w.contact.hc_exponent);
     w.contact.hc_min_penetration_m = r.inRange("hc_min_penetration_m", 1e-9, 1e-3, w.contact.hc_min_penetration_m);
     w.contact.prune_ring_pieces = r.boolean("prune_ring_pieces", w.contact.prune_ring_pieces);
-    w.contact.reduce_crescent = r.boolean("reduce_crescent", w.contact.reduce_crescent);
-    // Hunt-Crossley's depth^n per point is not affine in the gap, so the moments no longer fix its wrench.
-    if (w.contact.reduce_crescent && w.contact.model == ContactModel::hunt_crossley)
+    // Hunt-Crossley's depth^n per point is not affine in the gap, so the moments no longer fix its wrench: its
+    // worlds keep the full crescent, and one that asks for the reduction is refused.
+    const bool hunt_crossley = w.contact.model == ContactModel::hunt_crossley;
+    w.contact.reduce_crescent = r.boolean("reduce_crescent", !hunt_crossley);
+    if (w.contact.reduce_crescent && hunt_crossley)
       throw r.error("reduce_crescent", "is exact only for the linear and rigid models, not hunt_crossley");
     r.finish();
   }

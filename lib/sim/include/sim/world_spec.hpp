@@ -50,8 +50,8 @@ struct ContactSpec {
   bool prune_ring_pieces = true;
   /// A landed peg's crescent on the ring carried by at most 8 of its points with the crescent's area moments of
   /// order 0-2 (lib/sim/README.md): the same wrench for the linear and rigid laws at a quarter of the solver
-  /// rows. Off by default until the committed results are regenerated with it; not for `hunt_crossley`.
-  bool reduce_crescent = false;
+  /// rows. Not exact for `hunt_crossley`, so a world of that model never reduces (the file may not ask it to).
+  bool reduce_crescent = true;
 };
 
 struct TableSpec {
