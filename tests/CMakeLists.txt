@@ -104,6 +104,9 @@ set_tests_properties("results: compressed run logs read as plain ones" PROPERTIE
 add_test(NAME "results: the READMEs' tables are the committed results'"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme-tables --check --harness $<TARGET_FILE:harness>)
 set_tests_properties("results: the READMEs' tables are the committed results'" PROPERTIES LABELS results)
+add_test(NAME "results: a merged README table prints each folder's cells as harness table does"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/results/merged_table_test.py $<TARGET_FILE:harness> ${PROJECT_SOURCE_DIR})
+set_tests_properties("results: a merged README table prints each folder's cells as harness table does" PROPERTIES LABELS results)
 
 # The replay page of `harness view` in Debian's headless Chromium (skipped, exit 77, without a browser).
 add_test(NAME "viewer: only viewer/src/tasks/*.js knows a task"

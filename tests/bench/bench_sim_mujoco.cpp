@@ -25,7 +25,7 @@
 
 namespace {
 
-sim::WorldSpec pegRing(int pieces, bool reduce_crescent = false) {
+sim::WorldSpec pegRing(int pieces, bool reduce_crescent = true) {
   return sim::loadWorldSpec(std::string(SKILL_SOURCE_DIR) + "/worlds/peg_ring.json",
                             {"ring.pieces=" + std::to_string(pieces),
                              std::string("contact.reduce_crescent=") + (reduce_crescent ? "true" : "false")});
@@ -182,7 +182,8 @@ void BM_MujocoPegPressed(benchmark::State& state) {
   state.counters["tip_z_mm"] = 1e3 * (s.data->xpos[3 * s.peg + 2] - w.tool.length_m);
 }
 
-// A fourth argument 1 carries a landed crescent on its moments (contact.reduce_crescent).
+// A fourth argument 1 carries a landed crescent on its moments (contact.reduce_crescent, the world's default);
+// 0 on all 32 of its patch points, as before the reduction.
 void BM_OursPegPressed(benchmark::State& state) {
   sim::World world(pegRing(static_cast<int>(state.range(2)), state.range(3) != 0), 1);
   bench::guardedPress(world, 1e-6 * static_cast<double>(state.range(0)), static_cast<double>(state.range(1)), 200);
