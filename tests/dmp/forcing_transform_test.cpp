@@ -52,6 +52,37 @@ TEST_CASE("antiparallel new direction gives a pi rotation") {
   CHECK(R.trace() == Approx(-1.0).margin(1e-13));  // 1 + 2 cos(pi)
 }
 
+TEST_CASE("the upright rotation maps the demo direction onto the new one and keeps world z up") {
+  common::Random rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d from = randomUnit(rng, 3), to = randomUnit(rng, 3);
+    const Eigen::Matrix3d R = dmp::uprightRotation(from, to);
+    requireProperRotation(R);
+    REQUIRE((R * from - to).norm() < 1e-13);
+    // A turn about z, then a tilt about a horizontal axis: the tilt is at most the elevations' difference.
+    const double tilt = std::abs(std::asin(to.z()) - std::asin(from.z()));
+    REQUIRE((R * Eigen::Vector3d::UnitZ()).z() >= std::cos(tilt) - 1e-12);
+  }
+  // Horizontal directions: a turn about z, which is also the minimal rotation.
+  const Eigen::Vector3d east(1, 0, 0), north_west = Eigen::Vector3d(-1, 1, 0).normalized();
+  CHECK((dmp::uprightRotation(east, north_west) - Eigen::Matrix3d(dmp::minimalRotation(east, north_west))).norm() <
+        1e-13);
+  // Vertical: no heading, the minimal rotation.
+  CHECK((dmp::uprightRotation(east, Eigen::Vector3d::UnitZ()) * east - Eigen::Vector3d::UnitZ()).norm() < 1e-13);
+}
+
+TEST_CASE("for nearly opposite headings the upright rotation turns an arc about z where the minimal one flips it") {
+  // A transfer demonstrated towards +x+y, replayed towards −x−y rising 3.6 mm over 21 cm (wiping on the arm).
+  const Eigen::Vector3d from = Eigen::Vector3d(0.199, 0.202, 0.001).normalized();
+  const Eigen::Vector3d to = Eigen::Vector3d(-0.1501, -0.1507, 0.0036).normalized();
+  const Eigen::Vector3d up_minimal = Eigen::Matrix3d(dmp::minimalRotation(from, to)) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up_upright = dmp::uprightRotation(from, to) * Eigen::Vector3d::UnitZ();
+  INFO("demo's up after the minimal rotation " << up_minimal.transpose() << ", after the upright one "
+                                              << up_upright.transpose());
+  CHECK(up_upright.z() > 0.999);
+  CHECK(up_minimal.z() < 0.0);  // the test can tell: the minimal rotation's axis lies in the table plane
+}
+
 TEST_CASE("shape scaling L of b and c leaves the track direction alone and scales its perpendiculars") {
   common::Random rng(5);
   for (int trial = 0; trial < 100; ++trial) {

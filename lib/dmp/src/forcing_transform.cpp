@@ -45,6 +45,18 @@ Eigen::MatrixXd minimalRotation(const Eigen::VectorXd& from, const Eigen::Vector
   return R;
 }
 
+Eigen::Matrix3d uprightRotation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector2d a = from.head<2>(), b = to.head<2>();
+  // Below this horizontal length (of a unit vector) the heading is noise: the direction is vertical.
+  constexpr double kNoHeading = 1e-6;
+  if (a.norm() < kNoHeading || b.norm() < kNoHeading) return minimalRotation(from, to);
+  const double yaw = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // Same heading now: what is left is a tilt about a horizontal axis, far from antiparallel.
+  const Eigen::Matrix3d tilt = minimalRotation(turn * from, to);
+  return tilt * turn;
+}
+
 Eigen::Matrix3d trackFrame(const Eigen::Vector3d& direction) {
   const Eigen::Vector3d n = direction.normalized();
   Eigen::Vector3d e_c = Eigen::Vector3d::UnitZ() - n.z() * n;
@@ -65,7 +77,7 @@ Eigen::Matrix3d shapeScaling(const Eigen::Vector3d& direction, double b, double 
 
 ForcingTransform forcingTransform(Variant variant, const Eigen::VectorXd& demo_start,
                                   const Eigen::VectorXd& demo_goal, const Eigen::VectorXd& start,
-                                  const Eigen::VectorXd& goal, double b, double c) {
+                                  const Eigen::VectorXd& goal, double b, double c, bool upright) {
   const Eigen::Index D = demo_start.size();
   if (demo_goal.size() != D || start.size() != D || goal.size() != D)
     throw std::invalid_argument("start and goal must have the skill's dimension " + std::to_string(D));
@@ -88,7 +100,10 @@ ForcingTransform forcingTransform(Variant variant, const Eigen::VectorXd& demo_s
   const bool demo_ok = demo_length > kDegenerateDistance_m, new_ok = length > kDegenerateDistance_m;
   if (demo_ok && new_ok) {
     out.distance_ratio = length / demo_length;
-    out.rotation = D >= 2 ? minimalRotation(demo_delta / demo_length, delta / length) : out.rotation;
+    if (upright && D == 3)
+      out.rotation = uprightRotation(demo_delta / demo_length, delta / length);
+    else if (D >= 2)
+      out.rotation = minimalRotation(demo_delta / demo_length, delta / length);
     if (D == 1 && demo_delta(0) * delta(0) < 0) out.rotation(0, 0) = -1;  // 1-D: only a sign flip
   } else {
     out.warnings.push_back(std::string(demo_ok ? "start == goal in the rollout" : "start == goal in the demo") +

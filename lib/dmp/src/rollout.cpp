@@ -68,7 +68,7 @@ Rollout::Rollout(const SkillSpec& spec, const RolloutOptions& options) {
   init(spec, options);
   try {
     auto transform = forcingTransform(options.variant.value_or(spec.variant), spec.demo_start, spec.demo_goal,
-                                      start_, goal_, options.scale_b, options.scale_c);
+                                      start_, goal_, options.scale_b, options.scale_c, options.upright_rotation);
     M_ = std::move(transform.matrix);
     warnings_ = std::move(transform.warnings);
   } catch (const std::invalid_argument& e) {

@@ -23,6 +23,7 @@ struct RolloutOptions {
   std::optional<Eigen::VectorXd> goal;   ///< default: the skill's demo goal
   double tau_s = 0;                      ///< duration; 0 = the skill's
   double scale_b = 1, scale_c = 1;       ///< shape scale (width, height); modified variant only
+  bool upright_rotation = false;         ///< R_g turns about world z first (3-D; dmp::uprightRotation)
   std::optional<Variant> variant;        ///< default: the skill's
   Integrator integrator = Integrator::rk4;
   double dt_s = 1e-3;  ///< nominal step: checked against the stability limit; rolloutTrajectory's step

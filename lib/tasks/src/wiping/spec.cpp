@@ -30,6 +30,7 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   MotionSpec m;
   m.hover_height_m = r.inRange("hover_height_m", 0.005, 0.5, m.hover_height_m);
   m.transfer_height_scale = r.inRange("transfer_height_scale", 0.0, 20.0, m.transfer_height_scale);
+  m.upright_transfer = r.boolean("upright_transfer", m.upright_transfer);
   m.transfer_speed_m_per_s = r.inRange("transfer_speed_m_per_s", 0.01, 2.0, m.transfer_speed_m_per_s);
   m.retreat_speed_m_per_s = r.inRange("retreat_speed_m_per_s", 0.01, 2.0, m.retreat_speed_m_per_s);
   m.min_duration_s = r.inRange("min_duration_s", 0.05, 10.0, m.min_duration_s);

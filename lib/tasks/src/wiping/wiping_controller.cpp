@@ -120,9 +120,9 @@ void WipingController::startMove(const dmp::SkillSpec& skill, int skill_number, 
                                  double speed, double height_scale) {
   const Eigen::Vector3d from = padPosition_m();
   const double tau = std::max(setup_.motion.min_duration_s, (goal_m - from).norm() / speed);
-  move_ = std::make_unique<Move>(skill, options(point(skill, from), point(skill, goal_m), tau, height_scale,
-                                                world_->spec().dt_s),
-                                 skill_number, goal_m);
+  dmp::RolloutOptions o = options(point(skill, from), point(skill, goal_m), tau, height_scale, world_->spec().dt_s);
+  o.upright_rotation = skill_number == 1 && setup_.motion.upright_transfer && skill.dimension() == 3;
+  move_ = std::make_unique<Move>(skill, o, skill_number, goal_m);
   move_->speed_m_per_s = speed;
   move_->height_scale = height_scale;
   move_status_ = SkillStatus::Running;

@@ -33,6 +33,9 @@ struct CleaningSpec {
 struct MotionSpec {
   double hover_height_m = 0.03;         ///< pad bottom above the table between strokes
   double transfer_height_scale = 2.0;   ///< c of L(1, c) for skill 1 (the paper scales by 2)
+  /// Skill 1's R_g turns about the table normal first (dmp::uprightRotation), so that its arc stays above the
+  /// table for a transfer heading opposite the demonstration's; false: the minimal rotation (eq. 6-9).
+  bool upright_transfer = false;
   double transfer_speed_m_per_s = 0.4;  ///< skill 1 duration = max(min_duration, distance / speed)
   double retreat_speed_m_per_s = 0.2;   ///< skill 2 (leave the table, return to the track)
   double min_duration_s = 0.3;
