@@ -56,6 +56,7 @@ ForceSpec parseForce(const common::JsonReader& r) {
   f.feedforward = r.boolean("feedforward", f.feedforward);
   f.max_press_depth_m = r.inRange("max_press_depth_m", 0.0, 0.1, f.max_press_depth_m);
   f.settle_s = r.inRange("settle_s", 0.0, 5.0, f.settle_s);
+  f.max_landing_height_m = r.inRange("max_landing_height_m", 0.0, 0.1, f.max_landing_height_m);
   r.finish();
   return f;
 }

@@ -69,7 +69,7 @@ struct WipingController::Move {
 };
 
 struct WipingController::Stroke {
-  enum class Phase { approach, press, done };
+  enum class Phase { approach, lift, shift, press, done };
   Stroke(const dmp::SkillSpec& s, const dmp::RolloutOptions& o, const ForceSpec& f, double min_depth_m)
       : rollout(s, o), force(f, min_depth_m), measured(Eigen::VectorXd::Zero(s.dimension())) {}
   dmp::Rollout rollout;
@@ -81,6 +81,9 @@ struct WipingController::Stroke {
   Phase phase = Phase::approach;
   double depth_m = 0;  // set point below the table top during the approach
   double contact_s = -1;
+  double object_top_m = 0;               // relanding: the top of the object landed on (world z)
+  Eigen::Vector2d relanding_xy_m{0, 0};  // relanding: where the reference moves to
+  int relandings = 0;
   bool paused = false;
 };
 
@@ -273,6 +276,61 @@ void WipingController::stepMove() {
   }
 }
 
+void WipingController::landed() {
+  Stroke& s = *stroke_;
+  const double top = setup_.scene.table_top_z_m;
+  const double above_m = padPosition_m().z() - top;
+  const double limit_m = setup_.force.max_landing_height_m;
+  // At most a few per stroke: a pad that keeps meeting objects wipes on (the old behaviour) rather than walk away.
+  constexpr int kMaxRelandings = 3;
+  if (limit_m > 0 && above_m > limit_m && s.relandings < kMaxRelandings) {
+    // The object lies somewhere under the pad's footprint: back by the pad's depth and a part's half diagonal
+    // (with freeLanding's 3 mm) clears it wherever it is. The track's direction is the stroke's.
+    const SceneGeometry& g = setup_.scene;
+    const Eigen::Vector2d u = (s.end_xy_m - s.start_xy_m).normalized();
+    const double back_m = g.pad_depth_m + 0.5 * std::sqrt(2.0) * g.part_size_m + 0.003;
+    const Eigen::Vector2d xy = s.reference_xy_m - back_m * u;
+    const double half_m = 0.5 * std::max(g.pad_width_m, g.pad_depth_m);
+    const bool on_table = (xy.array() - half_m >= g.table_min_m.array()).all() &&
+                          (xy.array() + half_m <= g.table_max_m.array()).all();
+    if (on_table) {
+      ++s.relandings;
+      ++stats_.relandings;
+      s.object_top_m = padPosition_m().z();
+      s.relanding_xy_m = xy;
+      s.phase = Stroke::Phase::lift;
+      return;
+    }
+  }
+  s.phase = Stroke::Phase::press;
+  s.force.reset(s.depth_m);
+  s.contact_s = world_->time_s();
+  if (open_recovery_) {
+    stats_.recoveries[*open_recovery_].resumed_s = world_->time_s();
+    open_recovery_.reset();
+  }
+}
+
+void WipingController::stepRelanding() {
+  Stroke& s = *stroke_;
+  const double dt = world_->spec().dt_s, top = setup_.scene.table_top_z_m;
+  // Clear of the object by the slow zone, so that the move back neither drags nor tips it.
+  const double clear_z_m = s.object_top_m + std::max(setup_.motion.slow_zone_m, 0.005);
+  if (s.phase == Stroke::Phase::lift) {
+    s.depth_m = top - (clear_z_m + 0.005);  // the set point a little above the clearance: the pad gets there
+    if (padPosition_m().z() >= clear_z_m) s.phase = Stroke::Phase::shift;
+  } else {
+    // Back along the track at the stroke's speed, then the approach descends from this height again.
+    const Eigen::Vector2d gap = s.relanding_xy_m - s.reference_xy_m;
+    const double step_m = setup_.motion.stroke_speed_m_per_s * dt;
+    const Eigen::Vector2d move = gap.norm() > step_m ? Eigen::Vector2d(gap * (step_m / gap.norm())) : gap;
+    s.reference_xy_m += move;
+    s.catchup_xy_m += move;
+    if (gap.norm() <= step_m) s.phase = Stroke::Phase::approach;
+  }
+  command({s.reference_xy_m.x(), s.reference_xy_m.y(), top - s.depth_m}, 0.0);
+}
+
 void WipingController::stepStroke() {
   Stroke& s = *stroke_;
   const double dt = world_->spec().dt_s;
@@ -283,18 +341,16 @@ void WipingController::stepStroke() {
       s.depth_m += (s.depth_m < -setup_.motion.slow_zone_m ? setup_.motion.approach_speed_m_per_s
                                                            : setup_.motion.contact_speed_m_per_s) * dt;
       if (measured_n >= setup_.force.contact_threshold_n) {
-        s.phase = Stroke::Phase::press;
-        s.force.reset(s.depth_m);
-        s.contact_s = world_->time_s();
-        if (open_recovery_) {
-          stats_.recoveries[*open_recovery_].resumed_s = world_->time_s();
-          open_recovery_.reset();
-        }
+        landed();
+        if (s.phase != Stroke::Phase::press) return stepRelanding();
       } else if (s.depth_m > setup_.force.max_press_depth_m) {
         stroke_status_ = SkillStatus::Failure;  // no table where it should be
         s.phase = Stroke::Phase::done;
       }
       return command({s.reference_xy_m.x(), s.reference_xy_m.y(), top - s.depth_m}, 0.0);
+    case Stroke::Phase::lift:
+    case Stroke::Phase::shift:
+      return stepRelanding();
     case Stroke::Phase::press: {
       s.force.update(measured_n, dt);
       const Eigen::Vector3d pad = padPosition_m();

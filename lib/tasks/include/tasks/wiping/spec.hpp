@@ -57,6 +57,10 @@ struct ForceSpec {
   bool feedforward = true;                  ///< add F_d along −n as a feed-forward force
   double max_press_depth_m = 0.02;          ///< the set point never goes deeper below the table
   double settle_s = 0.15;                   ///< force statistics skip this long after each contact
+  /// A landing contact found higher than this above the table top is an object on it (a part the camera placed
+  /// elsewhere or missed), not the table: the stroke lifts clear of it and lands behind it (0: off, the pad
+  /// then wipes on top of the part).
+  double max_landing_height_m = 0;
 };
 
 /// A condition on tracking deviation halts a stroke; skill 2 brings the pad back to the track.

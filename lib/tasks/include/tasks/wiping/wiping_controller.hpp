@@ -10,7 +10,9 @@
 //                       a hand still drags it: the robot yields instead of fighting the human)
 //   skill 3  stroke     DMP in the table plane + NormalForceController along the normal; the set point
 //                       descends at approach speed until contact, then the DMP's phase runs (slowed by
-//                       phase stopping when the pad lags). A paused stroke resumes at its phase.
+//                       phase stopping when the pad lags). A paused stroke resumes at its phase. With
+//                       force.max_landing_height_m, a landing on an object (a part under the pad) lifts
+//                       clear, moves the landing point back by the pad's depth and a part, and descends again.
 //
 // Positions are of the pad's bottom centre (the tool tip); the flange's set point follows from
 // World::flangeToToolTip() and the pad's yaw across the sweep.
@@ -40,6 +42,7 @@ struct WipingStats {
   int skill_starts[3] = {0, 0, 0};  ///< skill 1, 2, 3 executions started by the tree
   int skill2_replans = 0;
   int strokes_started = 0, strokes_completed = 0;
+  int relandings = 0;  ///< landings on an object (force.max_landing_height_m) moved behind it
   double force_sq_error_sum = 0;  ///< over pressing samples after the settle time, no hand on the flange
   long long force_samples = 0;
   double disturbed_force_sq_error_sum = 0;  ///< the same while a hand drags the flange (reported apart)
@@ -122,6 +125,10 @@ class WipingController {
   void stepMove();
   void stepStroke();
   void command(const Eigen::Vector3d& pad_m, double pressing_force_n);
+  /// The approach touched something: press, or (on an object above the table) start relanding behind it.
+  void landed();
+  /// Lifting clear of an object and moving back before the approach resumes (Stroke::Phase::lift, shift).
+  void stepRelanding();
   /// `xy_m` moved back along the stroke until the pad's footprint is free of parts.
   Eigen::Vector2d freeLanding(const Eigen::Vector2d& xy_m, const std::vector<Eigen::Vector3d>& parts_m) const;
 
