@@ -40,6 +40,8 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   m.slow_zone_m = r.inRange("slow_zone_m", 0.0, 0.2, m.slow_zone_m);
   m.arrive_tolerance_m = r.inRange("arrive_tolerance_m", 1e-4, 0.1, m.arrive_tolerance_m);
   m.settle_timeout_s = r.inRange("settle_timeout_s", 0.0, 10.0, m.settle_timeout_s);
+  m.arrive_speed_m_per_s = r.inRange("arrive_speed_m_per_s", 0.0, 2.0, m.arrive_speed_m_per_s);
+  m.transfer_max_speed_m_per_s = r.inRange("transfer_max_speed_m_per_s", 0.0, 5.0, m.transfer_max_speed_m_per_s);
   m.stroke_phase_stop_gain_per_m2 = r.inRange("stroke_phase_stop_gain_per_m2", 0.0, 1e8, m.stroke_phase_stop_gain_per_m2);
   r.finish();
   return m;

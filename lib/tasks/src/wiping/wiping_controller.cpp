@@ -98,6 +98,12 @@ WipingController::~WipingController() = default;
 
 Eigen::Vector3d WipingController::padPosition_m() const { return world_->toolTipPose().translation(); }
 
+double WipingController::padSpeed_m_per_s() const {
+  const Eigen::Matrix<double, 6, 1> twist = world_->flangeTwist();
+  const Eigen::Vector3d lever = padPosition_m() - world_->flangePose().translation();
+  return (twist.head<3>() + twist.tail<3>().cross(lever)).norm();
+}
+
 double WipingController::trueNormalForce_n() const {
   return normalForce_n(world_->flangePose(), world_->trueSensorWrench());
 }
@@ -125,6 +131,14 @@ void WipingController::startMove(const dmp::SkillSpec& skill, int skill_number, 
   const double tau = std::max(setup_.motion.min_duration_s, (goal_m - from).norm() / speed);
   dmp::RolloutOptions o = options(point(skill, from), point(skill, goal_m), tau, height_scale, world_->spec().dt_s);
   o.upright_rotation = skill_number == 1 && setup_.motion.upright_transfer && skill.dimension() == 3;
+  const double max_speed = setup_.motion.transfer_max_speed_m_per_s;
+  if (skill_number == 1 && max_speed > 0) {
+    // A DMP's path does not depend on tau and its speed scales as 1/tau: one rollout gives the stretch
+    // (allocates, once per transfer).
+    const dmp::Trajectory path = dmp::rolloutTrajectory(skill, o);
+    const double peak = path.velocity.colwise().norm().maxCoeff();
+    if (peak > max_speed) o.tau_s *= peak / max_speed;
+  }
   move_ = std::make_unique<Move>(skill, o, skill_number, goal_m);
   move_->speed_m_per_s = speed;
   move_->height_scale = height_scale;
@@ -264,7 +278,8 @@ void WipingController::stepMove() {
   command(m.rollout.position().head<3>(), 0.0);
   if (!m.rollout.done()) return;
   if (m.ended_s < 0) m.ended_s = world_->time_s();
-  if ((pad - m.goal_m).norm() <= setup_.motion.arrive_tolerance_m) {
+  if ((pad - m.goal_m).norm() <= setup_.motion.arrive_tolerance_m &&
+      (setup_.motion.arrive_speed_m_per_s <= 0 || padSpeed_m_per_s() <= setup_.motion.arrive_speed_m_per_s)) {
     move_status_ = SkillStatus::Success;
     if (m.skill_number == 2 && open_recovery_) stats_.recoveries[*open_recovery_].returned_s = world_->time_s();
     hold_pad_m_ = m.goal_m;

@@ -45,6 +45,12 @@ struct MotionSpec {
   double slow_zone_m = 0.005;
   double arrive_tolerance_m = 0.004;    ///< a displacement skill ends when the pad is this close to its goal
   double settle_timeout_s = 1.5;        ///< ... or this long after its DMP ended
+  /// With this > 0, a displacement skill ends only once the pad is also slower than this (m/s): the stroke's
+  /// approach, which starts where the pad is, then does not inherit the transfer's descent.
+  double arrive_speed_m_per_s = 0;
+  /// With this > 0, skill 1's duration is stretched so that its DMP's peak speed stays below this (m/s): a
+  /// short transfer's arc otherwise climbs and falls at up to 1.5 m/s (the duration follows the chord only).
+  double transfer_max_speed_m_per_s = 0;
   double stroke_phase_stop_gain_per_m2 = 2e4;  ///< DMP phase stopping on the in-plane tracking error
 };
 

@@ -115,6 +115,7 @@ class WipingController {
   const WipingStats& stats() const noexcept { return stats_; }
   const WipingSetup& setup() const noexcept { return setup_; }
   Eigen::Vector3d padPosition_m() const;
+  double padSpeed_m_per_s() const;  ///< the pad centre's speed (world)
   double trueNormalForce_n() const;
 
  private:
