@@ -161,15 +161,15 @@ TEST_CASE("on the arm a short transfer's arc keeps to the speed limit", "[wiping
   const Eigen::Vector3d start = afterRetreat(0.626, 0.2569);
   const Eigen::Vector2d goal(0.485, 0.1361);
   const TransferFigures free_speed = armTransfer(start, goal, motion);
-  motion.transfer_max_speed_m_per_s = 0.75;
+  motion.transfer_max_speed_m_per_s = 0.5;  // the arm experiments' value
   const TransferFigures limited = armTransfer(start, goal, motion);
   INFO("no limit: peak pad speed " << free_speed.peak_speed_m_per_s << " m/s, lowest pad " << free_speed.min_pad_z_m
                                    << " m, blew up " << free_speed.blew_up);
-  INFO("limit 0.75 m/s: peak pad speed " << limited.peak_speed_m_per_s << " m/s, lowest pad " << limited.min_pad_z_m
+  INFO("limit 0.5 m/s: peak pad speed " << limited.peak_speed_m_per_s << " m/s, lowest pad " << limited.min_pad_z_m
                                          << " m");
   REQUIRE_FALSE(limited.blew_up);
   CHECK(limited.status == SkillStatus::Success);
-  CHECK(limited.peak_speed_m_per_s < 0.75 * 1.1);  // the arm follows the stretched DMP within 10 %
+  CHECK(limited.peak_speed_m_per_s < 0.5 * 1.1);  // the arm follows the stretched DMP within 10 %
   CHECK(limited.min_pad_z_m > 0.002);
   CHECK(free_speed.peak_speed_m_per_s > 1.0);  // the test can tell
 }
