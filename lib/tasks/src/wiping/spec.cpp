@@ -30,6 +30,7 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   MotionSpec m;
   m.hover_height_m = r.inRange("hover_height_m", 0.005, 0.5, m.hover_height_m);
   m.transfer_height_scale = r.inRange("transfer_height_scale", 0.0, 20.0, m.transfer_height_scale);
+  m.upright_transfer = r.boolean("upright_transfer", m.upright_transfer);
   m.transfer_speed_m_per_s = r.inRange("transfer_speed_m_per_s", 0.01, 2.0, m.transfer_speed_m_per_s);
   m.retreat_speed_m_per_s = r.inRange("retreat_speed_m_per_s", 0.01, 2.0, m.retreat_speed_m_per_s);
   m.min_duration_s = r.inRange("min_duration_s", 0.05, 10.0, m.min_duration_s);
@@ -39,6 +40,8 @@ MotionSpec parseMotion(const common::JsonReader& r) {
   m.slow_zone_m = r.inRange("slow_zone_m", 0.0, 0.2, m.slow_zone_m);
   m.arrive_tolerance_m = r.inRange("arrive_tolerance_m", 1e-4, 0.1, m.arrive_tolerance_m);
   m.settle_timeout_s = r.inRange("settle_timeout_s", 0.0, 10.0, m.settle_timeout_s);
+  m.arrive_speed_m_per_s = r.inRange("arrive_speed_m_per_s", 0.0, 2.0, m.arrive_speed_m_per_s);
+  m.transfer_max_speed_m_per_s = r.inRange("transfer_max_speed_m_per_s", 0.0, 5.0, m.transfer_max_speed_m_per_s);
   m.stroke_phase_stop_gain_per_m2 = r.inRange("stroke_phase_stop_gain_per_m2", 0.0, 1e8, m.stroke_phase_stop_gain_per_m2);
   r.finish();
   return m;
@@ -55,6 +58,7 @@ ForceSpec parseForce(const common::JsonReader& r) {
   f.feedforward = r.boolean("feedforward", f.feedforward);
   f.max_press_depth_m = r.inRange("max_press_depth_m", 0.0, 0.1, f.max_press_depth_m);
   f.settle_s = r.inRange("settle_s", 0.0, 5.0, f.settle_s);
+  f.max_landing_height_m = r.inRange("max_landing_height_m", 0.0, 0.1, f.max_landing_height_m);
   r.finish();
   return f;
 }

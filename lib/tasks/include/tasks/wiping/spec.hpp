@@ -33,6 +33,9 @@ struct CleaningSpec {
 struct MotionSpec {
   double hover_height_m = 0.03;         ///< pad bottom above the table between strokes
   double transfer_height_scale = 2.0;   ///< c of L(1, c) for skill 1 (the paper scales by 2)
+  /// Skill 1's R_g turns about the table normal first (dmp::uprightRotation), so that its arc stays above the
+  /// table for a transfer heading opposite the demonstration's; false: the minimal rotation (eq. 6-9).
+  bool upright_transfer = false;
   double transfer_speed_m_per_s = 0.4;  ///< skill 1 duration = max(min_duration, distance / speed)
   double retreat_speed_m_per_s = 0.2;   ///< skill 2 (leave the table, return to the track)
   double min_duration_s = 0.3;
@@ -42,6 +45,12 @@ struct MotionSpec {
   double slow_zone_m = 0.005;
   double arrive_tolerance_m = 0.004;    ///< a displacement skill ends when the pad is this close to its goal
   double settle_timeout_s = 1.5;        ///< ... or this long after its DMP ended
+  /// With this > 0, a displacement skill ends only once the pad is also slower than this (m/s): the stroke's
+  /// approach, which starts where the pad is, then does not inherit the transfer's descent.
+  double arrive_speed_m_per_s = 0;
+  /// With this > 0, skill 1's duration is stretched so that its DMP's peak speed stays below this (m/s): a
+  /// short transfer's arc otherwise climbs and falls at up to 1.5 m/s (the duration follows the chord only).
+  double transfer_max_speed_m_per_s = 0;
   double stroke_phase_stop_gain_per_m2 = 2e4;  ///< DMP phase stopping on the in-plane tracking error
 };
 
@@ -54,6 +63,10 @@ struct ForceSpec {
   bool feedforward = true;                  ///< add F_d along −n as a feed-forward force
   double max_press_depth_m = 0.02;          ///< the set point never goes deeper below the table
   double settle_s = 0.15;                   ///< force statistics skip this long after each contact
+  /// A landing contact found higher than this above the table top is an object on it (a part the camera placed
+  /// elsewhere or missed), not the table: the stroke lifts clear of it and lands behind it (0: off, the pad
+  /// then wipes on top of the part).
+  double max_landing_height_m = 0;
 };
 
 /// A condition on tracking deviation halts a stroke; skill 2 brings the pad back to the track.
